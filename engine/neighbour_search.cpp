@@ -67,8 +67,37 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   particles.reorder(order_);
   for (std::size_t k = 0; k < n; ++k) particle_cell_[k] = cell_z(position[k]) * cells_x_ + cell_x(position[k]);
   position_at_rebuild_ = particles.position;
+  build_lists(position);
   ++rebuilds_;
   return true;
+}
+
+// Two parallel sweeps over the 3 x 3 cell blocks (count, then fill) so the concatenated lists are
+// the same for any thread count.
+void NeighbourSearch::build_lists(const std::vector<Vec>& position) {
+  const long long n = static_cast<long long>(position.size());
+  const Real reach = support_ + skin_;
+  const Real reach_squared = reach * reach;
+  list_offset_.assign(static_cast<std::size_t>(n) + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (long long k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    Index count = 0;
+    visit_block(position, position[i], particle_cell_[i] % cells_x_, particle_cell_[i] / cells_x_,
+                reach_squared, [&](Index j, const Vec&, Real) { count += (j != i); });
+    list_offset_[i + 1] = count;
+  }
+  for (long long k = 0; k < n; ++k) list_offset_[k + 1] += list_offset_[k];
+  list_.resize(static_cast<std::size_t>(list_offset_[n]));
+#pragma omp parallel for schedule(static)
+  for (long long k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    Index* out = list_.data() + list_offset_[i];
+    visit_block(position, position[i], particle_cell_[i] % cells_x_, particle_cell_[i] / cells_x_,
+                reach_squared, [&](Index j, const Vec&, Real) {
+                  if (j != i) *out++ = j;
+                });
+  }
 }
 
 }  // namespace flumelab

@@ -1,8 +1,11 @@
-// Cell-linked-list neighbour search (Hockney & Eastwood 1988) that owns the cell ordering of all
-// particle fields. Cells are one kernel support (plus a small skin) wide, so a particle's
-// neighbours lie in the 3 x 3 block of cells around it.
+// Cell-linked-list neighbour search (Hockney & Eastwood 1988) with Verlet lists (Verlet 1967) that
+// owns the cell ordering of all particle fields. Cells are one kernel support plus a skin wide, so
+// a particle's neighbours lie in the 3 x 3 block of cells around it; the lists built from those
+// blocks stay valid until some particle has moved half the skin.
 #pragma once
 #include "engine/particle_fields.hpp"
+
+#include <cmath>
 
 #include <vector>
 
@@ -23,6 +26,13 @@ class NeighbourSearch {
   template <class Visitor>
   void for_each_neighbour(const std::vector<Vec>& position, Index i, Visitor&& visit) const;
 
+  // Verlet list of particle i: every j != i that was closer than support + skin at the last
+  // rebuild, in storage order. It holds all of i's neighbours until the next rebuild; entries
+  // farther than the support contribute zero through the kernel, so pair loops need no branch.
+  const Index* list_begin(Index i) const { return list_.data() + list_offset_[i]; }
+  const Index* list_end(Index i) const { return list_.data() + list_offset_[i + 1]; }
+  std::size_t list_entries() const { return list_.size(); }
+
   // Neighbours of an arbitrary point (probes): visit(j, r_pj, distance).
   template <class Visitor>
   void for_each_neighbour_of_point(const std::vector<Vec>& position, const Vec& point, Visitor&& visit) const;
@@ -35,10 +45,12 @@ class NeighbourSearch {
   bool contains(const Vec& r) const;
 
  private:
+  void build_lists(const std::vector<Vec>& position);
   int cell_x(const Vec& r) const;
   int cell_z(const Vec& r) const;
   template <class Visitor>
-  void visit_block(const std::vector<Vec>& position, const Vec& centre, int cx, int cz, Visitor&& visit) const;
+  void visit_block(const std::vector<Vec>& position, const Vec& centre, int cx, int cz, Real radius_squared,
+                   Visitor&& visit) const;
 
   Vec origin_;
   Vec extent_max_;
@@ -52,13 +64,15 @@ class NeighbourSearch {
   std::vector<Index> particle_cell_;   // cell of each particle at the last rebuild
   std::vector<Vec> position_at_rebuild_;
   std::vector<Index> order_;           // scratch: permutation
+  std::vector<Index> list_offset_;     // size n + 1: where each particle's Verlet list starts
+  std::vector<Index> list_;            // Verlet lists, concatenated
   std::vector<Index> counts_;          // scratch
   std::size_t rebuilds_ = 0;
 };
 
 template <class Visitor>
 void NeighbourSearch::visit_block(const std::vector<Vec>& position, const Vec& centre, int cx, int cz,
-                                  Visitor&& visit) const {
+                                  Real radius_squared, Visitor&& visit) const {
   const int x0 = cx > 0 ? cx - 1 : 0;
   const int x1 = cx + 1 < cells_x_ ? cx + 1 : cells_x_ - 1;
   const int z0 = cz > 0 ? cz - 1 : 0;
@@ -69,7 +83,7 @@ void NeighbourSearch::visit_block(const std::vector<Vec>& position, const Vec& c
     for (Index j = begin; j < end; ++j) {
       const Vec r = centre - position[j];
       const Real d2 = r.squaredNorm();
-      if (d2 < support_squared_) visit(j, r, std::sqrt(d2));
+      if (d2 < radius_squared) visit(j, r, std::sqrt(d2));
     }
   }
 }
@@ -77,14 +91,14 @@ void NeighbourSearch::visit_block(const std::vector<Vec>& position, const Vec& c
 template <class Visitor>
 void NeighbourSearch::for_each_neighbour(const std::vector<Vec>& position, Index i, Visitor&& visit) const {
   const Index c = particle_cell_[i];
-  visit_block(position, position[i], c % cells_x_, c / cells_x_, visit);
+  visit_block(position, position[i], c % cells_x_, c / cells_x_, support_squared_, visit);
 }
 
 template <class Visitor>
 void NeighbourSearch::for_each_neighbour_of_point(const std::vector<Vec>& position, const Vec& point,
                                                   Visitor&& visit) const {
   if (!contains(point)) return;
-  visit_block(position, point, cell_x(point), cell_z(point), visit);
+  visit_block(position, point, cell_x(point), cell_z(point), support_squared_, visit);
 }
 
 }  // namespace flumelab

@@ -4,6 +4,7 @@
 #include "engine/simulation.hpp"
 
 #include "engine/deterministic_sum.hpp"
+#include "engine/fluid_passes.hpp"
 #include "engine/kernel_correction.hpp"
 #include "engine/kernels.hpp"
 #include "engine/sph_schemes.hpp"
@@ -185,116 +186,6 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
   }
 }
 
-// CSPM phase: the gradient-correction matrix of every fluid particle.
-template <class Kernel>
-void compute_gradient_corrections(const Kernel& kernel, const NeighbourSearch& search, ParticleFields& p,
-                                  const std::vector<Real>& volume, const GradientCorrectionLimits& limits) {
-  const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (long long k = 0; k < static_cast<long long>(n); ++k) {
-    const Index i = static_cast<Index>(k);
-    if (!is_fluid(p.kind[i])) {
-      p.gradient_correction[i] = Mat::Identity();
-      continue;
-    }
-    Mat moment = Mat::Zero();
-    search.for_each_neighbour(p.position, i, [&](Index j, const Vec& r_ij, Real distance) {
-      if (j == i) return;
-      moment += correction_moment_term(volume[j], r_ij, kernel_gradient(kernel, r_ij, distance));
-    });
-    p.gradient_correction[i] = correction_from_moment(moment, limits);
-  }
-}
-
-// The pair fields every pass reads.
-struct PassInputs {
-  const NeighbourSearch& search;
-  ParticleFields& particles;
-  PairFields fields;
-  bool kernel_correction;
-};
-
-// Runs pair(i, j, r_ij, distance, corrected gradient) for every neighbour j != i of every fluid
-// particle i, with the symmetric CSPM gradient 0.5 (L_i + L_j) grad W.
-template <class Kernel, class Visit, class Finish>
-void for_each_fluid_pair(const Kernel& kernel, const PassInputs& in, Visit&& visit, Finish&& finish) {
-  ParticleFields& p = in.particles;
-  const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (long long k = 0; k < static_cast<long long>(n); ++k) {
-    const Index i = static_cast<Index>(k);
-    if (!is_fluid(p.kind[i])) continue;
-    const Mat& correction_i = p.gradient_correction[i];
-    auto sums = finish.start();
-    in.search.for_each_neighbour(p.position, i, [&](Index j, const Vec& r_ij, Real distance) {
-      if (j == i) return;
-      const Vec raw = kernel_gradient(kernel, r_ij, distance);
-      const Vec grad = in.kernel_correction ? Vec(0.5 * (correction_i + p.gradient_correction[j]) * raw) : raw;
-      visit(i, j, r_ij, distance, grad, raw, sums);
-    });
-    finish(i, sums);
-  }
-}
-
-// Momentum pass (paper eqs. 7-8): acceleration, viscous power and wall power of every fluid particle.
-template <class Kernel, class Scheme>
-void compute_momentum(const Kernel& kernel, const Scheme& scheme, const PassInputs& in, const Vec& gravity) {
-  ParticleFields& p = in.particles;
-  struct Finish {
-    ParticleFields& p;
-    const Vec& gravity;
-    MomentumSums start() const { return {}; }
-    void operator()(Index i, const MomentumSums& s) const {
-      const Real m = p.mass[i];
-      p.acceleration[i] = s.pressure_acceleration + s.viscous_acceleration + gravity;
-      p.viscous_power[i] = m * p.velocity[i].dot(s.viscous_acceleration);
-      p.wall_power[i] = m * s.wall_power;
-    }
-  };
-  for_each_fluid_pair(
-      kernel, in,
-      [&](Index i, Index j, const Vec& r_ij, Real d, const Vec& grad, const Vec&, MomentumSums& sums) {
-        scheme.momentum(in.fields, i, j, r_ij, d, grad, sums);
-      },
-      Finish{p, gravity});
-}
-
-// Continuity pass (paper eqs. 2 and 10): density rate and internal-energy rate of every fluid
-// particle; it also gathers the CSPM moment matrices of the end-of-step positions into
-// `next_correction`, so the next step needs no separate correction pass.
-struct ContinuityAndMoment {
-  ContinuitySums continuity;
-  Mat moment = Mat::Zero();
-};
-
-template <class Kernel, class Scheme>
-void compute_continuity(const Kernel& kernel, const Scheme& scheme, const PassInputs& in,
-                        const GradientCorrectionLimits& limits, std::vector<Mat>& next_correction) {
-  ParticleFields& p = in.particles;
-  next_correction.resize(p.size());
-  struct Finish {
-    ParticleFields& p;
-    const GradientCorrectionLimits& limits;
-    std::vector<Mat>& next;
-    bool correction;
-    ContinuityAndMoment start() const { return {}; }
-    void operator()(Index i, const ContinuityAndMoment& s) const {
-      p.density_rate[i] = s.continuity.density_rate;
-      p.internal_energy_rate[i] = p.mass[i] * s.continuity.internal_energy_rate;
-      if (correction) next[i] = correction_from_moment(s.moment, limits);
-    }
-  };
-  const Real* volume = in.fields.volume;
-  const bool correction = in.kernel_correction;
-  for_each_fluid_pair(
-      kernel, in,
-      [&](Index i, Index j, const Vec& r_ij, Real d, const Vec& grad, const Vec& raw, ContinuityAndMoment& sums) {
-        scheme.continuity(in.fields, i, j, r_ij, d, grad, sums.continuity);
-        if (correction) sums.moment += correction_moment_term(volume[j], r_ij, raw);
-      },
-      Finish{p, limits, next_correction, correction});
-}
-
 }  // namespace
 
 void Simulation::prepare_pass(bool update_correction) {
@@ -316,7 +207,9 @@ void Simulation::prepare_pass(bool update_correction) {
         });
         if (impl.kernel_correction && update_correction)
           timers_.time(correction_phase,
-                       [&] { compute_gradient_corrections(kernel, search_, particles_, volume_, impl.correction_limits); });
+                       [&] {
+                         compute_gradient_corrections(kernel, search_, particles_, volume_, impl.correction_limits);
+                       });
       },
       impl.kernel);
 }
@@ -324,20 +217,21 @@ void Simulation::prepare_pass(bool update_correction) {
 void Simulation::run_pass(bool momentum) {
   auto& impl = *implementation_;
   ParticleFields& p = particles_;
-  const PassInputs in{search_, p,
-                      PairFields{extrapolated_velocity_.data(), p.velocity.data(), p.density.data(), p.pressure.data(),
-                                 p.mass.data(), volume_.data(), inverse_density_.data(), pressure_ratio_.data(),
-                                 p.kind.data()},
-                      impl.kernel_correction};
+  const PassFields fields{extrapolated_velocity_.data(), p.velocity.data(),        p.density.data(),
+                          p.pressure.data(),              p.mass.data(),            volume_.data(),
+                          inverse_density_.data(),        pressure_ratio_.data(),   p.kind.data(),
+                          p.gradient_correction.data()};
   std::visit(
       [&](const auto& kernel) {
         std::visit(
             [&](const auto& scheme) {
               if (momentum)
-                timers_.time(momentum_phase, [&] { compute_momentum(kernel, scheme, in, gravity_); });
+                timers_.time(momentum_phase,
+                             [&] { compute_momentum(kernel, scheme, search_, p, fields, gravity_); });
               else
                 timers_.time(continuity_phase, [&] {
-                  compute_continuity(kernel, scheme, in, impl.correction_limits, next_correction_);
+                  compute_continuity(kernel, scheme, search_, p, fields, impl.kernel_correction,
+                                     impl.correction_limits, next_correction_);
                   if (impl.kernel_correction)
                     for (std::size_t k = 0; k < p.size(); ++k)
                       if (is_fluid(p.kind[k])) p.gradient_correction[k] = next_correction_[k];

@@ -1,5 +1,6 @@
-// Pure SPH formulas of one particle pair (i, j); the loops that run them live in interaction.hpp.
-// Conventions: r_ij = r_i - r_j, grad = grad_i W_ij (possibly CSPM-corrected), e_ij = -r_ij/|r_ij|.
+// Pure SPH formulas of one particle pair (i, j), in scalar components so that the pair loops of
+// fluid_passes.hpp vectorise. Conventions: r_ij = r_i - r_j, g = grad_i W_ij (possibly
+// CSPM-corrected), e_ij = -r_ij/|r_ij|.
 #pragma once
 #include "engine/riemann_solver.hpp"
 #include "engine/types.hpp"
@@ -7,7 +8,7 @@
 namespace flumelab {
 
 // Riemann problem along the pair line: left state i, right state j (paper eqs. 2 and 7).
-// equilibrium_jump = rho0 g . r_ij when the hydrostatic correction is on (else 0).
+// equilibrium_jump = rho g . r_ij when the hydrostatic correction is on (else 0).
 template <class Solver>
 inline InterfaceState pair_interface_state(const Solver& solver, const Vec& e_ij, const Vec& v_i, Real p_i,
                                            const Vec& v_j, Real p_j, Real equilibrium_jump) {
@@ -20,35 +21,35 @@ inline Vec interface_velocity(const Vec& v_i, const Vec& v_j, const Vec& e_ij, R
   return mean + (interface_normal_velocity - mean.dot(e_ij)) * e_ij;
 }
 
-// Paper eq. 2: one pair's part of d(rho_i)/dt = 2 rho_i sum_j V_j (v_i - v*) . grad.
-inline Real riemann_continuity_term(Real rho_i, Real volume_j, const Vec& v_i, const Vec& v_star, const Vec& grad) {
-  return 2.0 * rho_i * volume_j * (v_i - v_star).dot(grad);
+// Paper eq. 2: one pair's part of d(rho_i)/dt = 2 rho_i sum_j V_j (v_i - v*) . grad,
+// with (dvx, dvz) = v_i - v*.
+inline Real riemann_continuity_term(Real rho_i, Real volume_j, Real dvx, Real dvz, Real gx, Real gz) {
+  return 2.0 * rho_i * volume_j * (dvx * gx + dvz * gz);
 }
 
 // Paper eq. 7 (with the factor 2 of Zhang et al. 2017 that makes P* = p for equal states):
-// one pair's part of dv_i/dt = -2 sum_j m_j P* / (rho_i rho_j) grad.
-inline Vec riemann_pressure_acceleration(Real m_j, Real inverse_rho_i, Real inverse_rho_j, Real p_star,
-                                         const Vec& grad) {
-  return (-2.0 * m_j * p_star * inverse_rho_i * inverse_rho_j) * grad;
+// dv_i/dt gets this factor times grad, -2 m_j P* / (rho_i rho_j).
+inline Real riemann_pressure_factor(Real m_j, Real inverse_rho_i, Real inverse_rho_j, Real p_star) {
+  return -2.0 * m_j * p_star * inverse_rho_i * inverse_rho_j;
 }
 
-// Classic symmetric pressure term (paper eq. 9 without viscosity); ratio = p / rho^2.
-inline Vec symmetric_pressure_acceleration(Real m_j, Real ratio_i, Real ratio_j, const Vec& grad) {
-  return (-m_j * (ratio_i + ratio_j)) * grad;
-}
+// Classic symmetric pressure term (paper eq. 9 without viscosity), ratio = p / rho^2:
+// dv_i/dt gets -m_j (ratio_i + ratio_j) grad.
+inline Real symmetric_pressure_factor(Real m_j, Real ratio_i, Real ratio_j) { return -m_j * (ratio_i + ratio_j); }
 
-// Continuity, velocity-divergence form: rho_i sum_j V_j (v_i - v_j) . grad.
-inline Real divergence_continuity_term(Real rho_i, Real volume_j, const Vec& v_ij, const Vec& grad) {
-  return rho_i * volume_j * v_ij.dot(grad);
+// Continuity, velocity-divergence form: rho_i V_j (v_i - v_j) . grad.
+inline Real divergence_continuity_term(Real rho_i, Real volume_j, Real vx, Real vz, Real gx, Real gz) {
+  return rho_i * volume_j * (vx * gx + vz * gz);
 }
 
 // Monaghan (1992) artificial viscosity Pi_ij (paper eq. 8); zero for separating pairs.
-inline Real monaghan_viscosity(const Vec& v_ij, const Vec& r_ij, Real h, Real mean_sound_speed, Real mean_density,
-                               Real alpha, Real beta) {
-  const Real vr = v_ij.dot(r_ij);
-  if (vr >= 0.0) return 0.0;
-  const Real phi = h * vr / (r_ij.squaredNorm() + 0.01 * h * h);
-  return (-alpha * mean_sound_speed * phi + beta * phi * phi) / mean_density;
+// (vx, vz) = v_i - v_j, (rx, rz) = r_ij.
+inline Real monaghan_viscosity(Real vx, Real vz, Real rx, Real rz, Real distance, Real h, Real mean_sound_speed,
+                               Real mean_density, Real alpha, Real beta) {
+  const Real vr = vx * rx + vz * rz;
+  const Real phi = h * vr / (distance * distance + 0.01 * h * h);
+  const Real pi = (-alpha * mean_sound_speed * phi + beta * phi * phi) / mean_density;
+  return vr < 0.0 ? pi : 0.0;
 }
 
 // Molteni & Colagrossi (2009) density diffusion: delta h c0 sum_j psi_ij . grad V_j,
@@ -56,14 +57,15 @@ inline Real monaghan_viscosity(const Vec& v_ij, const Vec& r_ij, Real h, Real me
 // density difference rho_j - rho_i of the state at rest, -rho0 g . r_ij / c0^2 (Fourtakas et
 // al. 2019), or 0 for the original term.
 inline Real molteni_colagrossi_diffusion(Real delta, Real h, Real c0, Real rho_i, Real rho_j, Real hydrostatic_jump,
-                                         const Vec& r_ij, Real volume_j, const Vec& grad) {
-  const Real r2 = r_ij.squaredNorm() + 0.01 * h * h;
-  return delta * h * c0 * volume_j * 2.0 * (rho_j - rho_i - hydrostatic_jump) * (-r_ij).dot(grad) / r2;
+                                         Real rx, Real rz, Real volume_j, Real gx, Real gz) {
+  const Real r2 = rx * rx + rz * rz + 0.01 * h * h;
+  return delta * h * c0 * volume_j * 2.0 * (rho_j - rho_i - hydrostatic_jump) * -(rx * gx + rz * gz) / r2;
 }
 
-// Paper eq. 10 (without the dissipation term psi): one pair's part of de_i/dt; ratio = p / rho^2.
-inline Real internal_energy_rate_term(Real m_j, Real ratio_i, Real ratio_j, const Vec& v_ij, const Vec& grad) {
-  return 0.5 * m_j * (ratio_i + ratio_j) * v_ij.dot(grad);
+// Paper eq. 10 (without the dissipation term psi): one pair's part of de_i/dt; ratio = p / rho^2,
+// (vx, vz) = v_i - v_j.
+inline Real internal_energy_rate_term(Real m_j, Real ratio_i, Real ratio_j, Real vx, Real vz, Real gx, Real gz) {
+  return 0.5 * m_j * (ratio_i + ratio_j) * (vx * gx + vz * gz);
 }
 
 }  // namespace flumelab

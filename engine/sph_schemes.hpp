@@ -1,36 +1,46 @@
 // The two particle-interaction schemes as policy types: the paper's Riemann SPH (Zhang, Hu &
 // Adams 2017 solver inside eqs. 2 and 7) and classic delta-SPH (Molteni & Colagrossi 2009).
-// Each turns one pair into contributions to the rates of particle i.
+// Each turns one pair into its contributions to the rates of particle i: small pure functions of
+// scalars, so the pair loops (fluid_passes.hpp) vectorise over a particle's neighbours.
 #pragma once
 #include "engine/sph_pair_terms.hpp"
 
+#include <algorithm>
+
 namespace flumelab {
 
-// Read-only view of what a pair needs. For boundary particles `velocity` is the velocity they
-// present to the fluid (prescribed, or extrapolated for no-slip walls).
-struct PairFields {
-  const Vec* velocity;        // velocity presented in the pair terms
-  const Vec* body_velocity;   // the particles' own velocity (wall work)
-  const Real* density;
-  const Real* pressure;
-  const Real* mass;
-  const Real* volume;            // m / rho
-  const Real* inverse_density;   // 1 / rho
-  const Real* pressure_ratio;    // p / rho^2
-  const ParticleKind* kind;
+// The state one particle brings to a pair. For boundary particles the velocity is the velocity
+// they present to the fluid (prescribed, or mirrored for no-slip walls).
+struct PairParticle {
+  Real vx, vz;             // presented velocity (m/s)
+  Real pressure;           // Pa
+  Real density;            // kg/m^3
+  Real inverse_density;    // 1 / rho
+  Real mass;               // kg
+  Real volume;             // m / rho
+  Real pressure_ratio;     // p / rho^2
+  Real boundary;           // 1 for a boundary particle, 0 for fluid
 };
 
-// Sums of the momentum-pass contributions for one particle i.
-struct MomentumSums {
-  Vec pressure_acceleration = Vec::Zero();
-  Vec viscous_acceleration = Vec::Zero();
-  Real wall_power = 0.0;   // sum over boundary j of a_ij . v_j (per unit mass of i)
+// Geometry of a pair: r_ij = r_i - r_j, e_ij = -r_ij / |r_ij|, and grad_i W_ij (CSPM-corrected
+// where the correction is on; `raw` the uncorrected gradient).
+struct PairGeometry {
+  Real rx, rz, distance;
+  Real ex, ez;
+  Real gx, gz;
+  Real raw_gx, raw_gz;
 };
 
-// Sums of the continuity-pass contributions for one particle i.
-struct ContinuitySums {
-  Real density_rate = 0.0;
-  Real internal_energy_rate = 0.0;  // paper eq. 10 (specific)
+// One pair's part of dv_i/dt, split into the pressure (eq. 7) and viscous (eq. 8) terms.
+struct MomentumTerm {
+  Real pressure_x, pressure_z;
+  Real viscous_x, viscous_z;
+};
+
+// One pair's part of d(rho_i)/dt (eq. 2) and of the specific internal-energy rate (eq. 10).
+struct ContinuityTerm {
+  Real density_rate;
+  Real internal_energy_rate;
 };
 
 // The hydrostatic state that the dissipation terms must leave at rest: dp = -rho g dz, so the
@@ -41,15 +51,15 @@ struct HydrostaticReference {
   Vec gravity = Vec::Zero();
   Real rest_density = 1000.0;
   Real sound_speed = 1.0;
-  Real pressure_jump(const Vec& r_ij, Real mean_density) const {
-    return enabled ? mean_density * gravity.dot(r_ij) : 0.0;
+  Real pressure_jump(Real rx, Real rz, Real mean_density) const {
+    return enabled ? mean_density * (gravity.x() * rx + gravity.y() * rz) : 0.0;
   }
-  Real density_jump(const Vec& r_ij, Real mean_density) const {
+  Real density_jump(Real rx, Real rz, Real mean_density) const {
     if (!enabled) return 0.0;
     const Real ratio = mean_density / rest_density;
     const Real r2 = ratio * ratio;
     const Real c2 = sound_speed * sound_speed * r2 * r2 * r2;  // gamma = 7
-    return -mean_density * gravity.dot(r_ij) / c2;
+    return -mean_density * (gravity.x() * rx + gravity.y() * rz) / c2;
   }
 };
 
@@ -60,19 +70,13 @@ struct ViscosityParameters {
   Real sound_speed = 0.0;
 };
 
-inline void add_viscosity(const ViscosityParameters& nu, const PairFields& f, Index i, Index j, const Vec& r_ij,
-                          const Vec& grad, const Vec& v_ij, MomentumSums& sums, Vec& pair_acceleration) {
-  if (nu.alpha <= 0.0 && nu.beta <= 0.0) return;
-  const Real pi_ij = monaghan_viscosity(v_ij, r_ij, nu.h, nu.sound_speed, 0.5 * (f.density[i] + f.density[j]),
-                                        nu.alpha, nu.beta);
-  const Vec a = (-f.mass[j] * pi_ij) * grad;
-  sums.viscous_acceleration += a;
-  pair_acceleration += a;
-}
-
-// Boundary particles receive the pair force's reaction: its power is the work of moving walls.
-inline void add_wall_power(const PairFields& f, Index j, const Vec& pair_acceleration, MomentumSums& sums) {
-  if (is_boundary(f.kind[j])) sums.wall_power += pair_acceleration.dot(f.body_velocity[j]);
+// Eq. 8: -m_j Pi_ij grad (zero for separating pairs or with alpha = beta = 0).
+inline void add_viscosity(const ViscosityParameters& nu, const PairGeometry& g, const PairParticle& i,
+                          const PairParticle& j, MomentumTerm& term) {
+  const Real pi_ij = monaghan_viscosity(i.vx - j.vx, i.vz - j.vz, g.rx, g.rz, g.distance, nu.h, nu.sound_speed,
+                                        0.5 * (i.density + j.density), nu.alpha, nu.beta);
+  term.viscous_x = -j.mass * pi_ij * g.gx;
+  term.viscous_z = -j.mass * pi_ij * g.gz;
 }
 
 template <class Solver>
@@ -81,33 +85,28 @@ struct RiemannScheme {
   ViscosityParameters viscosity;
   HydrostaticReference hydrostatic;
 
-  InterfaceState interface(const PairFields& f, Index i, Index j, const Vec& r_ij, const Vec& e_ij) const {
-    return pair_interface_state(solver, e_ij, f.velocity[i], f.pressure[i], f.velocity[j], f.pressure[j],
-                                hydrostatic.pressure_jump(r_ij, 0.5 * (f.density[i] + f.density[j])));
-  }
-
   // Paper eq. 7 with P*, plus eq. 8 (P* does not depend on the hydrostatic reference).
-  void momentum(const PairFields& f, Index i, Index j, const Vec& r_ij, Real distance, const Vec& grad,
-                MomentumSums& sums) const {
-    const Vec e_ij = r_ij * (-1.0 / distance);
-    const InterfaceState star =
-        pair_interface_state(solver, e_ij, f.velocity[i], f.pressure[i], f.velocity[j], f.pressure[j], 0.0);
-    Vec a = riemann_pressure_acceleration(f.mass[j], f.inverse_density[i], f.inverse_density[j], star.pressure, grad);
-    sums.pressure_acceleration += a;
-    add_viscosity(viscosity, f, i, j, r_ij, grad, f.velocity[i] - f.velocity[j], sums, a);
-    add_wall_power(f, j, a, sums);
+  MomentumTerm momentum(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
+    const InterfaceState star = solver.solve(RiemannSide{i.vx * g.ex + i.vz * g.ez, i.pressure},
+                                             RiemannSide{j.vx * g.ex + j.vz * g.ez, j.pressure}, 0.0);
+    const Real factor = riemann_pressure_factor(j.mass, i.inverse_density, j.inverse_density, star.pressure);
+    MomentumTerm term{factor * g.gx, factor * g.gz, 0.0, 0.0};
+    add_viscosity(viscosity, g, i, j, term);
+    return term;
   }
 
   // Paper eq. 2 with U*, and eq. 10.
-  void continuity(const PairFields& f, Index i, Index j, const Vec& r_ij, Real distance, const Vec& grad,
-                  ContinuitySums& sums) const {
-    const Vec e_ij = r_ij * (-1.0 / distance);
-    const InterfaceState star = interface(f, i, j, r_ij, e_ij);
-    const Vec& v_i = f.velocity[i];
-    const Vec v_star = interface_velocity(v_i, f.velocity[j], e_ij, star.velocity);
-    sums.density_rate += riemann_continuity_term(f.density[i], f.volume[j], v_i, v_star, grad);
-    sums.internal_energy_rate +=
-        internal_energy_rate_term(f.mass[j], f.pressure_ratio[i], f.pressure_ratio[j], v_i - f.velocity[j], grad);
+  ContinuityTerm continuity(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
+    const Real u_i = i.vx * g.ex + i.vz * g.ez, u_j = j.vx * g.ex + j.vz * g.ez;
+    const Real equilibrium = hydrostatic.pressure_jump(g.rx, g.rz, 0.5 * (i.density + j.density));
+    const InterfaceState star = solver.solve(RiemannSide{u_i, i.pressure}, RiemannSide{u_j, j.pressure}, equilibrium);
+    // v* = mean velocity across e_ij, the Riemann value U* along it.
+    const Real mean_x = 0.5 * (i.vx + j.vx), mean_z = 0.5 * (i.vz + j.vz);
+    const Real along = star.velocity - (mean_x * g.ex + mean_z * g.ez);
+    const Real star_x = mean_x + along * g.ex, star_z = mean_z + along * g.ez;
+    return {riemann_continuity_term(i.density, j.volume, i.vx - star_x, i.vz - star_z, g.gx, g.gz),
+            internal_energy_rate_term(j.mass, i.pressure_ratio, j.pressure_ratio, i.vx - j.vx, i.vz - j.vz, g.gx,
+                                      g.gz)};
   }
 };
 
@@ -118,25 +117,22 @@ struct DeltaSphScheme {
   ViscosityParameters viscosity;
   HydrostaticReference hydrostatic;
 
-  void momentum(const PairFields& f, Index i, Index j, const Vec& r_ij, Real /*distance*/, const Vec& grad,
-                MomentumSums& sums) const {
-    Vec a = symmetric_pressure_acceleration(f.mass[j], f.pressure_ratio[i], f.pressure_ratio[j], grad);
-    sums.pressure_acceleration += a;
-    add_viscosity(viscosity, f, i, j, r_ij, grad, f.velocity[i] - f.velocity[j], sums, a);
-    add_wall_power(f, j, a, sums);
+  MomentumTerm momentum(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
+    const Real factor = symmetric_pressure_factor(j.mass, i.pressure_ratio, j.pressure_ratio);
+    MomentumTerm term{factor * g.gx, factor * g.gz, 0.0, 0.0};
+    add_viscosity(viscosity, g, i, j, term);
+    return term;
   }
 
-  void continuity(const PairFields& f, Index i, Index j, const Vec& r_ij, Real /*distance*/, const Vec& grad,
-                  ContinuitySums& sums) const {
-    const Vec v_ij = f.velocity[i] - f.velocity[j];
-    sums.density_rate += divergence_continuity_term(f.density[i], f.volume[j], v_ij, grad);
-    if (!is_boundary(f.kind[j])) {
-      const Real rest_jump = hydrostatic.density_jump(r_ij, 0.5 * (f.density[i] + f.density[j]));
-      sums.density_rate += molteni_colagrossi_diffusion(delta, h, sound_speed, f.density[i], f.density[j], rest_jump,
-                                                        r_ij, f.volume[j], grad);
-    }
-    sums.internal_energy_rate +=
-        internal_energy_rate_term(f.mass[j], f.pressure_ratio[i], f.pressure_ratio[j], v_ij, grad);
+  ContinuityTerm continuity(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
+    const Real vx = i.vx - j.vx, vz = i.vz - j.vz;
+    const Real rest_jump = hydrostatic.density_jump(g.rx, g.rz, 0.5 * (i.density + j.density));
+    // Density diffusion between fluid particles only (walls carry extrapolated densities).
+    const Real diffusion = (1.0 - j.boundary) * molteni_colagrossi_diffusion(delta, h, sound_speed, i.density,
+                                                                             j.density, rest_jump, g.rx, g.rz,
+                                                                             j.volume, g.gx, g.gz);
+    return {divergence_continuity_term(i.density, j.volume, vx, vz, g.gx, g.gz) + diffusion,
+            internal_energy_rate_term(j.mass, i.pressure_ratio, j.pressure_ratio, vx, vz, g.gx, g.gz)};
   }
 };
 

@@ -1,0 +1,179 @@
+// The loops over fluid particles and their neighbours that run the pair formulas of
+// sph_schemes.hpp: the momentum pass (paper eqs. 7-8), the continuity pass (eqs. 2 and 10, with
+// the CSPM moments of Chen & Beraun 1999) and the stand-alone CSPM pass. Each particle's Verlet
+// list is summed in one branch-free, vectorised loop (entries beyond the support add exactly
+// zero); every particle's sums run in a fixed order on one thread, so results do not depend on
+// the thread count.
+#pragma once
+#include "engine/kernel_correction.hpp"
+#include "engine/kernels.hpp"
+#include "engine/neighbour_search.hpp"
+#include "engine/sph_schemes.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace flumelab {
+
+// Read-only arrays the pair formulas need, per particle.
+struct PassFields {
+  const Vec* velocity;          // velocity presented in the pair terms
+  const Vec* body_velocity;     // the particles' own velocity (wall work)
+  const Real* density;
+  const Real* pressure;
+  const Real* mass;
+  const Real* volume;           // m / rho
+  const Real* inverse_density;  // 1 / rho
+  const Real* pressure_ratio;   // p / rho^2
+  const ParticleKind* kind;
+  const Mat* correction;        // CSPM matrices (identity where not applied, and when CSPM is off)
+};
+
+inline PairParticle pair_particle(const PassFields& f, Index i) {
+  return {f.velocity[i].x(), f.velocity[i].y(), f.pressure[i],     f.density[i],
+          f.inverse_density[i], f.mass[i],     f.volume[i],        f.pressure_ratio[i],
+          is_boundary(f.kind[i]) ? 1.0 : 0.0};
+}
+
+// Pair geometry with the symmetric CSPM gradient 0.5 (L_i + L_j) grad W (exactly grad W when
+// both matrices are the identity). L_i, L_j: column-major 2 x 2.
+template <class Kernel>
+inline PairGeometry pair_geometry(const Kernel& kernel, Real rx, Real rz, Real distance, const Real* l_i,
+                                  const Real* l_j) {
+  const Real factor = kernel.gradient_factor(distance);
+  const Real raw_x = factor * rx, raw_z = factor * rz;
+  const Real to_unit = -1.0 / distance;
+  const Real m00 = 0.5 * (l_i[0] + l_j[0]), m10 = 0.5 * (l_i[1] + l_j[1]);
+  const Real m01 = 0.5 * (l_i[2] + l_j[2]), m11 = 0.5 * (l_i[3] + l_j[3]);
+  return {rx, rz, distance, rx * to_unit, rz * to_unit, m00 * raw_x + m01 * raw_z, m10 * raw_x + m11 * raw_z,
+          raw_x, raw_z};
+}
+
+// Separation r_ij = r_i - r_j and distance of list entry j; positions are (x, z) pairs.
+struct PairSeparation {
+  Real rx, rz, distance;
+};
+inline PairSeparation pair_separation(const Real* xz, Real x_i, Real z_i, Index j) {
+  const Real rx = x_i - xz[2 * j], rz = z_i - xz[2 * j + 1];
+  return {rx, rz, std::sqrt(rx * rx + rz * rz)};
+}
+
+// Momentum pass: acceleration, viscous power and wall power of every fluid particle.
+template <class Kernel, class Scheme>
+void compute_momentum(const Kernel& kernel, const Scheme& scheme, const NeighbourSearch& search, ParticleFields& p,
+                      const PassFields& f, const Vec& gravity) {
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static)
+  for (long long k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    if (!is_fluid(p.kind[i])) continue;
+    const PairParticle particle_i = pair_particle(f, i);
+    const Real* l_i = f.correction[i].data();
+    const Real* xz = p.position.data()->data();
+    const Real x_i = p.position[i].x(), z_i = p.position[i].y();
+    const Index* list = search.list_begin(i);
+    const long count = search.list_end(i) - list;
+    Real pressure_x = 0.0, pressure_z = 0.0, viscous_x = 0.0, viscous_z = 0.0, wall_power = 0.0;
+#pragma omp simd reduction(+ : pressure_x, pressure_z, viscous_x, viscous_z, wall_power)
+    for (long m = 0; m < count; ++m) {
+      const Index j = list[m];
+      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, f.correction[j].data());
+      const PairParticle particle_j = pair_particle(f, j);
+      const MomentumTerm term = scheme.momentum(g, particle_i, particle_j);
+      pressure_x += term.pressure_x;
+      pressure_z += term.pressure_z;
+      viscous_x += term.viscous_x;
+      viscous_z += term.viscous_z;
+      // Boundary particles receive the pair force's reaction: its power is the work of moving walls.
+      wall_power += particle_j.boundary * ((term.pressure_x + term.viscous_x) * f.body_velocity[j].x() +
+                                           (term.pressure_z + term.viscous_z) * f.body_velocity[j].y());
+    }
+    const Real mass = p.mass[i];
+    p.acceleration[i] = Vec(pressure_x + viscous_x, pressure_z + viscous_z) + gravity;
+    p.viscous_power[i] = mass * (p.velocity[i].x() * viscous_x + p.velocity[i].y() * viscous_z);
+    p.wall_power[i] = mass * wall_power;
+  }
+}
+
+// Continuity pass: density rate and internal-energy rate of every fluid particle; with CSPM on it
+// also gathers the moment matrices of the current positions into `next_correction`, so the next
+// step needs no separate correction pass.
+template <class Kernel, class Scheme>
+void compute_continuity(const Kernel& kernel, const Scheme& scheme, const NeighbourSearch& search, ParticleFields& p,
+                        const PassFields& f, bool kernel_correction, const GradientCorrectionLimits& limits,
+                        std::vector<Mat>& next_correction) {
+  next_correction.resize(p.size());
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static)
+  for (long long k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    if (!is_fluid(p.kind[i])) continue;
+    const PairParticle particle_i = pair_particle(f, i);
+    const Real* l_i = f.correction[i].data();
+    const Real* xz = p.position.data()->data();
+    const Real x_i = p.position[i].x(), z_i = p.position[i].y();
+    const Index* list = search.list_begin(i);
+    const long count = search.list_end(i) - list;
+    Real density_rate = 0.0, energy_rate = 0.0, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
+#pragma omp simd reduction(+ : density_rate, energy_rate, m00, m01, m10, m11)
+    for (long m = 0; m < count; ++m) {
+      const Index j = list[m];
+      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, f.correction[j].data());
+      const PairParticle particle_j = pair_particle(f, j);
+      const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
+      density_rate += term.density_rate;
+      energy_rate += term.internal_energy_rate;
+      // CSPM moment V_j (r_j - r_i) (x) grad W (uncorrected).
+      const Real v = particle_j.volume;
+      m00 += v * (-g.rx * g.raw_gx);
+      m01 += v * (-g.rx * g.raw_gz);
+      m10 += v * (-g.rz * g.raw_gx);
+      m11 += v * (-g.rz * g.raw_gz);
+    }
+    p.density_rate[i] = density_rate;
+    p.internal_energy_rate[i] = p.mass[i] * energy_rate;
+    if (kernel_correction) {
+      Mat moment;
+      moment << m00, m01, m10, m11;
+      next_correction[i] = correction_from_moment(moment, limits);
+    }
+  }
+}
+
+// Stand-alone CSPM pass (start of a run): the correction matrix of every fluid particle.
+template <class Kernel>
+void compute_gradient_corrections(const Kernel& kernel, const NeighbourSearch& search, ParticleFields& p,
+                                  const std::vector<Real>& volume, const GradientCorrectionLimits& limits) {
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static)
+  for (long long k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    if (!is_fluid(p.kind[i])) {
+      p.gradient_correction[i] = Mat::Identity();
+      continue;
+    }
+    const Real* xz = p.position.data()->data();
+    const Real x_i = p.position[i].x(), z_i = p.position[i].y();
+    const Index* list = search.list_begin(i);
+    const long count = search.list_end(i) - list;
+    Real m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
+#pragma omp simd reduction(+ : m00, m01, m10, m11)
+    for (long m = 0; m < count; ++m) {
+      const Index j = list[m];
+      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+      const Real factor = kernel.gradient_factor(r.distance);
+      const Real v = volume[j];
+      m00 += v * (-r.rx * (factor * r.rx));
+      m01 += v * (-r.rx * (factor * r.rz));
+      m10 += v * (-r.rz * (factor * r.rx));
+      m11 += v * (-r.rz * (factor * r.rz));
+    }
+    Mat moment;
+    moment << m00, m01, m10, m11;
+    p.gradient_correction[i] = correction_from_moment(moment, limits);
+  }
+}
+
+}  // namespace flumelab
