@@ -12,6 +12,19 @@ endif()
 # -ffp-contract=off: no fused multiply-add reassociation, so results do not depend on inlining.
 # -fno-math-errno: sqrt and division vectorise in the pair loops (no errno is ever read).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -ffp-contract=off -fno-math-errno")
+# The pair loops vectorise over a particle's Verlet list with gathers; SSE2 (the x86-64 default)
+# has none, AVX2/AVX-512 do: on this project's 2-core machine -march=native halves the cost per
+# particle-step (README, "Measured decisions"). The binary is built where it runs (scripts/demo,
+# scripts/test); turn it off for a portable build. Applied to every target so that Eigen's
+# vectorisation (and with it the layout of its types) is the same in all translation units.
+option(FLUMELAB_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
+if(FLUMELAB_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native FLUMELAB_HAS_MARCH_NATIVE)
+  if(FLUMELAB_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

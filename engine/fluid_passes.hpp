@@ -15,36 +15,50 @@
 
 namespace flumelab {
 
-// Read-only arrays the pair formulas need, per particle.
+// Read-only arrays the pair formulas need, as flat arrays of doubles: loads of neighbour j are
+// then base + j * stride, which the vectoriser turns into gathers.
 struct PassFields {
-  const Vec* velocity;          // velocity presented in the pair terms
-  const Vec* body_velocity;     // the particles' own velocity (wall work)
+  const Real* velocity;         // (vx, vz) per particle: velocity presented in the pair terms
+  const Real* wall_velocity;    // (vx, vz): a boundary particle's own velocity, 0 for fluid (wall work)
   const Real* density;
   const Real* pressure;
   const Real* mass;
   const Real* volume;           // m / rho
   const Real* inverse_density;  // 1 / rho
   const Real* pressure_ratio;   // p / rho^2
-  const ParticleKind* kind;
-  const Mat* correction;        // CSPM matrices (identity where not applied, and when CSPM is off)
+  const Real* boundary;         // 1 for boundary particles, 0 for fluid
+  const Real* correction;       // CSPM matrices, 4 per particle column-major (identity where not applied)
 };
 
-inline PairParticle pair_particle(const PassFields& f, Index i) {
-  return {f.velocity[i].x(), f.velocity[i].y(), f.pressure[i],     f.density[i],
-          f.inverse_density[i], f.mass[i],     f.volume[i],        f.pressure_ratio[i],
-          is_boundary(f.kind[i]) ? 1.0 : 0.0};
+// Each component read through its own base pointer (x at base[2 i], z at (base + 1)[2 i]) so
+// that every load is one plain gather.
+inline PairParticle pair_particle(const PassFields& f, long i) {
+  const Real* vz = f.velocity + 1;
+  return {f.velocity[2 * i], vz[2 * i],   f.pressure[i],       f.density[i], f.inverse_density[i],
+          f.mass[i],         f.volume[i], f.pressure_ratio[i], f.boundary[i]};
+}
+
+// The CSPM matrix of particle i, column-major.
+struct CorrectionMatrix {
+  Real m00, m10, m01, m11;
+};
+inline CorrectionMatrix correction_matrix(const Real* correction, long i) {
+  const Real* c10 = correction + 1;
+  const Real* c01 = correction + 2;
+  const Real* c11 = correction + 3;
+  return {correction[4 * i], c10[4 * i], c01[4 * i], c11[4 * i]};
 }
 
 // Pair geometry with the symmetric CSPM gradient 0.5 (L_i + L_j) grad W (exactly grad W when
 // both matrices are the identity). L_i, L_j: column-major 2 x 2.
 template <class Kernel>
-inline PairGeometry pair_geometry(const Kernel& kernel, Real rx, Real rz, Real distance, const Real* l_i,
-                                  const Real* l_j) {
+inline PairGeometry pair_geometry(const Kernel& kernel, Real rx, Real rz, Real distance, const CorrectionMatrix& l_i,
+                                  const CorrectionMatrix& l_j) {
   const Real factor = kernel.gradient_factor(distance);
   const Real raw_x = factor * rx, raw_z = factor * rz;
   const Real to_unit = -1.0 / distance;
-  const Real m00 = 0.5 * (l_i[0] + l_j[0]), m10 = 0.5 * (l_i[1] + l_j[1]);
-  const Real m01 = 0.5 * (l_i[2] + l_j[2]), m11 = 0.5 * (l_i[3] + l_j[3]);
+  const Real m00 = 0.5 * (l_i.m00 + l_j.m00), m10 = 0.5 * (l_i.m10 + l_j.m10);
+  const Real m01 = 0.5 * (l_i.m01 + l_j.m01), m11 = 0.5 * (l_i.m11 + l_j.m11);
   return {rx, rz, distance, rx * to_unit, rz * to_unit, m00 * raw_x + m01 * raw_z, m10 * raw_x + m11 * raw_z,
           raw_x, raw_z};
 }
@@ -53,8 +67,9 @@ inline PairGeometry pair_geometry(const Kernel& kernel, Real rx, Real rz, Real d
 struct PairSeparation {
   Real rx, rz, distance;
 };
-inline PairSeparation pair_separation(const Real* xz, Real x_i, Real z_i, Index j) {
-  const Real rx = x_i - xz[2 * j], rz = z_i - xz[2 * j + 1];
+inline PairSeparation pair_separation(const Real* xz, Real x_i, Real z_i, long j) {
+  const Real* z = xz + 1;
+  const Real rx = x_i - xz[2 * j], rz = z_i - z[2 * j];
   return {rx, rz, std::sqrt(rx * rx + rz * rz)};
 }
 
@@ -68,7 +83,7 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
     const Index i = static_cast<Index>(k);
     if (!is_fluid(p.kind[i])) continue;
     const PairParticle particle_i = pair_particle(f, i);
-    const Real* l_i = f.correction[i].data();
+    const CorrectionMatrix l_i = correction_matrix(f.correction, i);
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
     const Index* list = search.list_begin(i);
@@ -76,9 +91,9 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
     Real pressure_x = 0.0, pressure_z = 0.0, viscous_x = 0.0, viscous_z = 0.0, wall_power = 0.0;
 #pragma omp simd reduction(+ : pressure_x, pressure_z, viscous_x, viscous_z, wall_power)
     for (long m = 0; m < count; ++m) {
-      const Index j = list[m];
+      const long j = list[m];
       const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, f.correction[j].data());
+      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
       const PairParticle particle_j = pair_particle(f, j);
       const MomentumTerm term = scheme.momentum(g, particle_i, particle_j);
       pressure_x += term.pressure_x;
@@ -86,8 +101,8 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
       viscous_x += term.viscous_x;
       viscous_z += term.viscous_z;
       // Boundary particles receive the pair force's reaction: its power is the work of moving walls.
-      wall_power += particle_j.boundary * ((term.pressure_x + term.viscous_x) * f.body_velocity[j].x() +
-                                           (term.pressure_z + term.viscous_z) * f.body_velocity[j].y());
+      wall_power += (term.pressure_x + term.viscous_x) * f.wall_velocity[2 * j] +
+                    (term.pressure_z + term.viscous_z) * (f.wall_velocity + 1)[2 * j];
     }
     const Real mass = p.mass[i];
     p.acceleration[i] = Vec(pressure_x + viscous_x, pressure_z + viscous_z) + gravity;
@@ -110,7 +125,7 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
     const Index i = static_cast<Index>(k);
     if (!is_fluid(p.kind[i])) continue;
     const PairParticle particle_i = pair_particle(f, i);
-    const Real* l_i = f.correction[i].data();
+    const CorrectionMatrix l_i = correction_matrix(f.correction, i);
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
     const Index* list = search.list_begin(i);
@@ -118,9 +133,9 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
     Real density_rate = 0.0, energy_rate = 0.0, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
 #pragma omp simd reduction(+ : density_rate, energy_rate, m00, m01, m10, m11)
     for (long m = 0; m < count; ++m) {
-      const Index j = list[m];
+      const long j = list[m];
       const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, f.correction[j].data());
+      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
       const PairParticle particle_j = pair_particle(f, j);
       const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
       density_rate += term.density_rate;
@@ -161,7 +176,7 @@ void compute_gradient_corrections(const Kernel& kernel, const NeighbourSearch& s
     Real m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
 #pragma omp simd reduction(+ : m00, m01, m10, m11)
     for (long m = 0; m < count; ++m) {
-      const Index j = list[m];
+      const long j = list[m];
       const PairSeparation r = pair_separation(xz, x_i, z_i, j);
       const Real factor = kernel.gradient_factor(r.distance);
       const Real v = volume[j];

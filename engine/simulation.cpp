@@ -50,7 +50,7 @@ SchemeVariant make_scheme(const SimulationConfig& c, Real h) {
   const Real impedance = rho0 * c0;
   HydrostaticReference hydrostatic;
   if (c.sph.hydrostatic_correction == "on")
-    hydrostatic = HydrostaticReference{true, Vec(0.0, -c.physics.gravity_m_s2), rho0, c0};
+    hydrostatic = HydrostaticReference{Vec(0.0, -c.physics.gravity_m_s2), rho0, c0};
   if (c.sph.scheme == "delta-sph") return DeltaSphScheme{c.sph.delta_sph_coefficient, h, c0, viscosity, hydrostatic};
   if (c.sph.riemann_limiter == "none")
     return RiemannScheme<DissipativeRiemannSolver>{
@@ -149,8 +149,11 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
                              const TaitEquationOfState& eos, const Vec& gravity,
                              const std::vector<Vec>& body_acceleration, bool no_slip,
                              std::vector<Vec>& presented_velocity, std::vector<Real>& volume,
-                             std::vector<Real>& inverse_density, std::vector<Real>& pressure_ratio) {
+                             std::vector<Real>& inverse_density, std::vector<Real>& pressure_ratio,
+                             std::vector<Vec>& wall_velocity, std::vector<Real>& boundary_flag) {
   const std::size_t n = p.size();
+  wall_velocity.resize(n);
+  boundary_flag.resize(n);
   presented_velocity.resize(n);
   volume.resize(n);
   inverse_density.resize(n);
@@ -160,6 +163,8 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
     if (!is_fluid(p.kind[k])) continue;
     p.pressure[k] = eos.pressure(p.density[k]);
     presented_velocity[k] = p.velocity[k];
+    wall_velocity[k] = Vec::Zero();
+    boundary_flag[k] = 0.0;
     inverse_density[k] = 1.0 / p.density[k];
     volume[k] = p.mass[k] * inverse_density[k];
     pressure_ratio[k] = p.pressure[k] * inverse_density[k] * inverse_density[k];
@@ -180,6 +185,8 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
     p.pressure[w] = pressure;
     p.density[w] = sums.weight > 0.0 ? eos.density(pressure) : eos.rest_density;
     presented_velocity[w] = wall_presented_velocity(sums, p.velocity[w], no_slip);
+    wall_velocity[w] = p.velocity[w];
+    boundary_flag[w] = 1.0;
     inverse_density[w] = 1.0 / p.density[w];
     volume[w] = p.mass[w] * inverse_density[w];
     pressure_ratio[w] = pressure * inverse_density[w] * inverse_density[w];
@@ -203,7 +210,8 @@ void Simulation::prepare_pass(bool update_correction) {
       [&](const auto& kernel) {
         timers_.time(boundary_phase, [&] {
           compute_boundary_states(kernel, search_, particles_, eos_, gravity_, impl.body_acceleration, impl.no_slip,
-                                  extrapolated_velocity_, volume_, inverse_density_, pressure_ratio_);
+                                  extrapolated_velocity_, volume_, inverse_density_, pressure_ratio_,
+                                  wall_velocity_, boundary_flag_);
         });
         if (impl.kernel_correction && update_correction)
           timers_.time(correction_phase,
@@ -217,10 +225,10 @@ void Simulation::prepare_pass(bool update_correction) {
 void Simulation::run_pass(bool momentum) {
   auto& impl = *implementation_;
   ParticleFields& p = particles_;
-  const PassFields fields{extrapolated_velocity_.data(), p.velocity.data(),        p.density.data(),
-                          p.pressure.data(),              p.mass.data(),            volume_.data(),
-                          inverse_density_.data(),        pressure_ratio_.data(),   p.kind.data(),
-                          p.gradient_correction.data()};
+  const PassFields fields{extrapolated_velocity_.data()->data(), wall_velocity_.data()->data(), p.density.data(),
+                          p.pressure.data(),  p.mass.data(),           volume_.data(),
+                          inverse_density_.data(), pressure_ratio_.data(), boundary_flag_.data(),
+                          p.gradient_correction.data()->data()};
   std::visit(
       [&](const auto& kernel) {
         std::visit(

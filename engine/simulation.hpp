@@ -89,6 +89,8 @@ class Simulation {
   std::vector<Real> volume_;                // m / rho of each particle, per evaluation
   std::vector<Real> inverse_density_;       // 1 / rho
   std::vector<Real> pressure_ratio_;        // p / rho^2
+  std::vector<Vec> wall_velocity_;          // a boundary particle's own velocity, 0 for fluid
+  std::vector<Real> boundary_flag_;         // 1 for boundary particles, 0 for fluid
   std::vector<Mat> next_correction_;        // CSPM matrices gathered by the continuity pass
   std::size_t fluid_count_ = 0;
   Real time_ = 0.0;

@@ -45,17 +45,16 @@ struct ContinuityTerm {
 
 // The hydrostatic state that the dissipation terms must leave at rest: dp = -rho g dz, so the
 // pressure jump of a pair at rest is rho_ij g . r_ij and its density jump that over c(rho_ij)^2
-// (Tait: c^2 = c0^2 (rho/rho0)^(gamma-1)). `enabled = false` gives the original terms.
+// (Tait: c^2 = c0^2 (rho/rho0)^(gamma-1)).
+// A disabled reference has zero gravity, so both jumps vanish without a branch in the pair loops.
 struct HydrostaticReference {
-  bool enabled = false;
   Vec gravity = Vec::Zero();
   Real rest_density = 1000.0;
   Real sound_speed = 1.0;
   Real pressure_jump(Real rx, Real rz, Real mean_density) const {
-    return enabled ? mean_density * (gravity.x() * rx + gravity.y() * rz) : 0.0;
+    return mean_density * (gravity.x() * rx + gravity.y() * rz);
   }
   Real density_jump(Real rx, Real rz, Real mean_density) const {
-    if (!enabled) return 0.0;
     const Real ratio = mean_density / rest_density;
     const Real r2 = ratio * ratio;
     const Real c2 = sound_speed * sound_speed * r2 * r2 * r2;  // gamma = 7
