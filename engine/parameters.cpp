@@ -96,7 +96,7 @@ std::vector<ParameterSpec> make_table() {
       number("sph.coefsound", "Sound-speed factor", "", 5.0, 100.0,
              "artificial sound speed c0 = coefsound * sqrt(g * water.depth_m)",
              [](C& c) -> Real& { return c.sph.coefsound; }),
-      number("sph.cfl", "Courant number", "", 0.01, 0.5, "dt = cfl * h / (c0 + max |v|), with force and viscous limits",
+      number("sph.cfl", "Courant number", "", 0.01, 0.5, "dt = cfl * h / (c0 + max |v|), with force and viscous limits (0.4: 0.8 dp/c at h = 2 dp)",
              [](C& c) -> Real& { return c.sph.cfl; }),
       text("sph.riemann_limiter", "Riemann limiter", {"low-dissipation", "none"},
            "low-dissipation: limiter of Zhang, Hu & Adams 2017 (eta); none: full acoustic dissipation",

@@ -35,7 +35,7 @@ struct SphSection {
   Real dp_m = 0.01;                         // initial particle spacing
   Real coefh = 2.0;                         // h = coefh * dp
   Real coefsound = 10.0;                    // c0 = coefsound * sqrt(g * depth)
-  Real cfl = 0.25;                          // acoustic Courant number
+  Real cfl = 0.4;                           // acoustic Courant number (0.4 h/c = 0.8 dp/c at h = 2 dp)
   std::string riemann_limiter = "low-dissipation";  // "low-dissipation" | "none"
   Real riemann_limiter_eta = 3.0;
   Real riemann_velocity_dissipation = 1.0;  // weight of the pressure jump in U* (density diffusion)
