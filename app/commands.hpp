@@ -36,6 +36,7 @@ struct PlotOptions {
   std::string run_directory;
   int width = 1280;
   int height = 720;
+  bool quiet = false;   // no list of written files on standard output
 };
 int plot_command(const PlotOptions& options);
 
@@ -45,6 +46,9 @@ struct BenchOptions {
   int steps = 200;
   int threads = 0;
   bool json = false;
+  bool scaling = false;     // the still-water flume from 10^4 to 10^6 particles
+  double after_s = 0.0;     // simulated seconds run (untimed) before the timed steps
+  bool render = false;      // time the frame renderer instead of the step
 };
 int bench_command(const BenchOptions& options);
 

@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--steps", bench.steps, "number of timed steps")->check(CLI::Range(1, 1000000));
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)");
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
+  bench_cmd->add_option("--after", bench.after_s,
+                        "simulate this many seconds untimed first, so a preset is timed with its waves developed")
+      ->check(CLI::Range(0.0, 1000.0));
+  bench_cmd->add_flag("--render", bench.render, "milliseconds per rendered frame (1280 x 720) of each style");
+  bench_cmd->add_flag("--scaling", bench.scaling,
+                      "cost per particle-step of the still-water flume from 10^4 to 10^6 particles");
 
   flumelab::ValidateOptions validate;
   auto* validate_cmd = app.add_subcommand("validate", "run the validation cases against theory and experiment");

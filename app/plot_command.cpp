@@ -144,7 +144,7 @@ int plot_command(const PlotOptions& options) {
         }
         const fs::path path = plots / ("wave_gauge_" + file_safe(name) + ".png");
         write_chart_png(series, chart, path.string());
-        std::printf("%s\n", path.string().c_str());
+        if (!options.quiet) std::printf("%s\n", path.string().c_str());
         ++written;
       }
     }
@@ -171,7 +171,7 @@ int plot_command(const PlotOptions& options) {
         }
         const fs::path path = plots / ("pressure_" + file_safe(name) + ".png");
         write_chart_png(series, chart, path.string());
-        std::printf("%s\n", path.string().c_str());
+        if (!options.quiet) std::printf("%s\n", path.string().c_str());
         ++written;
       }
     }

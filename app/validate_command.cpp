@@ -11,6 +11,20 @@
 
 namespace flumelab {
 
+namespace {
+
+// Paper figures 2 and 3: every gauge and pressure probe of a wave case against linear theory,
+// in RUN_DIR/plots/ (the same charts as `flumelab plot RUN_DIR`). A failed chart is reported by
+// plot_command and does not fail the validation.
+void write_plots(const std::string& run_directory, bool json) {
+  PlotOptions plot;
+  plot.run_directory = run_directory;
+  plot.quiet = json;
+  plot_command(plot);
+}
+
+}  // namespace
+
 int validate_command(const ValidateOptions& options) {
   apply_thread_count(options.threads);
   const std::string dir = preset_directory();
@@ -35,10 +49,12 @@ int validate_command(const ValidateOptions& options) {
     if (options.full) standing.sph.dp_m *= 0.5;
     r = validate_standing_wave(standing, options.work_directory + "/validation-standing-wave", tolerances, quiet);
     rows.insert(rows.end(), r.begin(), r.end());
+    write_plots(options.work_directory + "/validation-standing-wave", options.json);
     SimulationConfig pressure = load_preset(dir + "/validation-wall-pressure.toml");
     if (options.full) pressure.sph.dp_m *= 0.5;
     r = validate_wall_pressure(pressure, options.work_directory + "/validation-wall-pressure", tolerances, quiet);
     rows.insert(rows.end(), r.begin(), r.end());
+    write_plots(options.work_directory + "/validation-wall-pressure", options.json);
   } catch (const PresetError& e) {
     std::cerr << "flumelab validate: bad preset:\n" << e.what() << "\n";
     return 2;

@@ -72,31 +72,61 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   return true;
 }
 
+namespace {
+template <class T>
+std::size_t held_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t NeighbourSearch::memory_bytes() const {
+  return held_bytes(cell_start_) + held_bytes(particle_cell_) + held_bytes(position_at_rebuild_) +
+         held_bytes(order_) + held_bytes(list_offset_) + held_bytes(list_) + held_bytes(counts_);
+}
+
 // Two parallel sweeps over the 3 x 3 cell blocks (count, then fill) so the concatenated lists are
-// the same for any thread count.
+// the same for any thread count. The counting sweep is vectorised over the candidate rows.
 void NeighbourSearch::build_lists(const std::vector<Vec>& position) {
   const long long n = static_cast<long long>(position.size());
   const Real reach = support_ + skin_;
   const Real reach_squared = reach * reach;
+  const Real* xz = position.data()->data();
   list_offset_.assign(static_cast<std::size_t>(n) + 1, 0);
+  auto rows = [&](Index i, auto&& visit_row) {
+    const Index c = particle_cell_[i];
+    const int cx = c % cells_x_, cz = c / cells_x_;
+    const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < cells_x_ ? cx + 1 : cells_x_ - 1;
+    const int z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < cells_z_ ? cz + 1 : cells_z_ - 1;
+    for (int z = z0; z <= z1; ++z) visit_row(cell_start_[z * cells_x_ + x0], cell_start_[z * cells_x_ + x1 + 1]);
+  };
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
+    const Real x = xz[2 * i], z = xz[2 * i + 1];
     Index count = 0;
-    visit_block(position, position[i], particle_cell_[i] % cells_x_, particle_cell_[i] / cells_x_,
-                reach_squared, [&](Index j, const Vec&, Real) { count += (j != i); });
-    list_offset_[i + 1] = count;
+    rows(i, [&](Index begin, Index end) {
+#pragma omp simd reduction(+ : count)
+      for (Index j = begin; j < end; ++j) {
+        const Real dx = x - xz[2 * j], dz = z - xz[2 * j + 1];
+        count += static_cast<Index>(dx * dx + dz * dz < reach_squared);
+      }
+    });
+    list_offset_[i + 1] = count - 1;  // less i itself
   }
   for (long long k = 0; k < n; ++k) list_offset_[k + 1] += list_offset_[k];
   list_.resize(static_cast<std::size_t>(list_offset_[n]));
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
+    const Real x = xz[2 * i], z = xz[2 * i + 1];
     Index* out = list_.data() + list_offset_[i];
-    visit_block(position, position[i], particle_cell_[i] % cells_x_, particle_cell_[i] / cells_x_,
-                reach_squared, [&](Index j, const Vec&, Real) {
-                  if (j != i) *out++ = j;
-                });
+    Index count = 0;
+    rows(i, [&](Index begin, Index end) {
+      for (Index j = begin; j < end; ++j) {
+        const Real dx = x - xz[2 * j], dz = z - xz[2 * j + 1];
+        if ((dx * dx + dz * dz < reach_squared) & (j != i)) out[count++] = j;
+      }
+    });
   }
 }
 

@@ -42,6 +42,8 @@ class NeighbourSearch {
   int cells_x() const { return cells_x_; }
   int cells_z() const { return cells_z_; }
   std::size_t rebuild_count() const { return rebuilds_; }
+  // Bytes held by the cells, the reordering scratch and the Verlet lists.
+  std::size_t memory_bytes() const;
   bool contains(const Vec& r) const;
 
  private:

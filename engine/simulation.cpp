@@ -257,6 +257,23 @@ void Simulation::refresh_derived_state() {
   run_pass(false);
 }
 
+std::size_t Simulation::memory_bytes() const {
+  std::size_t bytes = 0;
+  particles_.for_each_field([&](const FieldDescriptor&, const auto& array) {
+    bytes += array.capacity() * sizeof(array[0]);
+  });
+  auto add = [&](const auto& array) { bytes += array.capacity() * sizeof(array[0]); };
+  add(scratch_density_);
+  add(extrapolated_velocity_);
+  add(volume_);
+  add(inverse_density_);
+  add(pressure_ratio_);
+  add(wall_velocity_);
+  add(boundary_flag_);
+  add(next_correction_);
+  return bytes + search_.memory_bytes();
+}
+
 Real Simulation::max_fluid_speed() const {
   Real vmax = 0.0;
   const std::size_t n = particles_.size();

@@ -65,6 +65,9 @@ class Simulation {
   std::size_t fluid_count() const { return fluid_count_; }
   std::size_t boundary_count() const { return particles_.size() - fluid_count_; }
   Real max_fluid_speed() const;
+  // Everything the simulation holds in memory (particle fields, per-evaluation arrays,
+  // neighbour search with its Verlet lists), in bytes.
+  std::size_t memory_bytes() const;
 
  private:
   struct Implementation;
