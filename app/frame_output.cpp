@@ -1,8 +1,10 @@
 // Visual outputs of a run: VTU series with run.pvd and boundary.vtu, rendered PNG frames.
 #include "app/frame_output.hpp"
 
+#include "engine/case_setup.hpp"
 #include "engine/linear_wave_theory.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,8 +45,32 @@ std::string case_title(const SimulationConfig& config) {
 }
 
 FrameOptions case_frame_options(const SimulationConfig& config, FrameOptions options) {
+  if (!options.framing && config.picture.framing == "structure") {
+    // The window ends one boundary thickness past the tank's end and takes the full height.
+    const double dp = config.sph.dp_m;
+    const double wall = (boundary_layer_count(config) + 1) * dp;
+    FramingWindow window;
+    window.x_max = config.tank.length_m + wall;
+    window.x_min = std::max(-wall, config.tank.length_m - config.picture.window_length_m);
+    window.z_min = -wall;
+    window.z_max = std::max(config.tank.height_m, config.structure.type == "none" ? 0.0 : config.structure.height_m);
+    options.framing = window;
+  }
   ColourRange& speed = options.speed_range;
-  if (config.wavemaker.type == "none" || speed.mode != RangeMode::fixed || !std::isnan(speed.maximum)) return options;
+  if (speed.mode != RangeMode::fixed || !std::isnan(speed.maximum)) return options;
+  if (config.picture.speed_max_m_s > 0.0) {
+    speed.minimum = 0.0;
+    speed.maximum = config.picture.speed_max_m_s;
+    return options;
+  }
+  if (config.wavemaker.type == "none") {
+    // A collapsing column (dam break): the free-fall speed of its height, sqrt(2 g d).
+    if (config.water.column_width_m > 0.0) {
+      speed.minimum = 0.0;
+      speed.maximum = round_up_nicely(std::sqrt(2.0 * config.physics.gravity_m_s2 * config.water.depth_m));
+    }
+    return options;
+  }
   try {
     const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m,
                                              config.water.depth_m, config.physics.gravity_m_s2);

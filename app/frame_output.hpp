@@ -17,10 +17,12 @@ namespace flumelab {
 // "name: d = 0.4 m" otherwise.
 std::string case_title(const SimulationConfig& config);
 
-// Frame options for a case: for wave cases (a wavemaker) an unset fixed speed range becomes
-// 0 .. the linear standing wave's surface speed H omega / tanh(kd), rounded up (the renderer's own
-// default, taken from the still water of the first frame, would clip every wave). Pressure keeps
-// the renderer's default, 0 .. rho g d rounded up.
+// Frame options for a case (preset section [picture]): framing "structure" gives a window of
+// picture.window_length_m ending at the tank's end. An unset fixed speed range becomes
+// picture.speed_max_m_s when set; else, for wave cases, 0 .. the linear standing wave's surface
+// speed H omega / tanh(kd) rounded up (the renderer's own default, taken from the still water of
+// the first frame, would clip every wave), and for a dam break 0 .. sqrt(2 g d) rounded up.
+// Pressure keeps the renderer's default, 0 .. rho g d rounded up.
 FrameOptions case_frame_options(const SimulationConfig& config, FrameOptions options = {});
 
 // The simulation's current particles as render's FieldView: pointers into ParticleFields (no

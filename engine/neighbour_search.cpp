@@ -114,7 +114,10 @@ void NeighbourSearch::build_lists(const std::vector<Vec>& position) {
     list_offset_[i + 1] = count - 1;  // less i itself
   }
   for (long long k = 0; k < n; ++k) list_offset_[k + 1] += list_offset_[k];
-  list_.resize(static_cast<std::size_t>(list_offset_[n]));
+  // Grow by 10 % headroom, not by the vector's doubling: the lists are the largest array.
+  const std::size_t entries = static_cast<std::size_t>(list_offset_[n]);
+  if (entries > list_.capacity()) list_.reserve(entries + entries / 10);
+  list_.resize(entries);
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);

@@ -169,6 +169,17 @@ std::vector<ParameterSpec> make_table() {
              "velocity relaxation rate at the end of the zone, ramped quadratically from its start",
              [](C& c) -> Real& { return c.damping.strength_per_s; }),
 
+      text("picture.framing", "Picture framing", {"flume", "structure"},
+           "flume: the whole tank; structure: a window of picture.window_length_m ending at the tank's end "
+           "(the caisson and the water in front of it, as in the paper's figure 10)",
+           [](C& c) -> std::string& { return c.picture.framing; }),
+      number("picture.window_length_m", "Picture window", "m", 0.1, 1000.0,
+             "length of the structure window (picture.framing = \"structure\")",
+             [](C& c) -> Real& { return c.picture.window_length_m; }),
+      number("picture.speed_max_m_s", "Speed colour range", "m/s", 0.0, 100.0,
+             "top of the fixed speed colour range; 0 = from the case (linear wave, or the dam-break column)",
+             [](C& c) -> Real& { return c.picture.speed_max_m_s; }),
+
       text("analysis.gauge_1", "Gauge 1", {}, "first wave gauge of the reflection analysis (seaward)",
            [](C& c) -> std::string& { return c.analysis.gauge_1; }),
       text("analysis.gauge_2", "Gauge 2", {}, "second wave gauge", [](C& c) -> std::string& { return c.analysis.gauge_2; }),

@@ -89,6 +89,13 @@ struct AnalysisSection {
   Real window_end_s = 0.0;            // 0 = end of the run
 };
 
+// How the pictures of a run are framed (render/ reads it; the engine only carries it).
+struct PictureSection {
+  std::string framing = "flume";      // "flume": the whole tank | "structure": a window ending at the tank's end
+  Real window_length_m = 2.0;         // length of the "structure" window (m)
+  Real speed_max_m_s = 0.0;           // top of the fixed speed colour range (0: from the case's linear wave)
+};
+
 // A probe declared in a preset ([[probe]] tables).
 struct ProbeSpec {
   std::string name;
@@ -109,6 +116,7 @@ struct SimulationConfig {
   StructureSection structure;
   DampingSection damping;
   AnalysisSection analysis;
+  PictureSection picture;
   std::vector<ProbeSpec> probes;
 
   // x of the structure's front face (the end of the water), or the tank length without one.
