@@ -94,7 +94,8 @@ FieldView simulation_view(const Simulation& simulation, const std::string& title
   view.kind = kind_bytes(fields.kind.data());
   view.particle_spacing = simulation.config().sph.dp_m;
   view.smoothing_length = simulation.smoothing_length();
-  view.still_water_level = simulation.config().water.depth_m;
+  // A collapsing column (dam break) has no still-water level to draw.
+  if (simulation.config().water.column_width_m <= 0.0) view.still_water_level = simulation.config().water.depth_m;
   view.title = title;
   return view;
 }
