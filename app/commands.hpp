@@ -26,6 +26,7 @@ struct RenderOptions {
   int width = 1280;
   int height = 720;
   std::string colormap = "viridis";
+  bool smooth = false;            // SPH-interpolated pressure field (else the preset's picture.pressure_field)
   bool mp4 = false;
   double fps = 0.0;               // frames per second of the video; 0: real time (clamped to 1..60)
 };

@@ -56,6 +56,7 @@ FrameOptions case_frame_options(const SimulationConfig& config, FrameOptions opt
     window.z_max = std::max(config.tank.height_m, config.structure.type == "none" ? 0.0 : config.structure.height_m);
     options.framing = window;
   }
+  if (config.picture.pressure_field == "smooth") options.smooth_pressure = true;
   ColourRange& speed = options.speed_range;
   if (speed.mode != RangeMode::fixed || !std::isnan(speed.maximum)) return options;
   if (config.picture.speed_max_m_s > 0.0) {

@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--width", render.width, "picture width in pixels")->check(CLI::Range(64, 8192));
   render_cmd->add_option("--height", render.height, "picture height in pixels")->check(CLI::Range(64, 8192));
   render_cmd->add_option("--colormap", render.colormap, "viridis, jet, coolwarm or greys");
+  render_cmd->add_flag("--smooth", render.smooth,
+                       "draw the SPH-interpolated pressure field on a grid (default: the preset's picture.pressure_field)");
   render_cmd->add_flag("--mp4", render.mp4, "assemble the frames into RUN_DIR/frames/<style>.mp4 with ffmpeg");
   render_cmd->add_option("--fps", render.fps, "video frames per second (default: real time)")
       ->check(CLI::Range(0.0, 240.0));

@@ -152,6 +152,7 @@ int render_command(const RenderOptions& options) {
                   << e.what() << "\n";
       }
     }
+    if (options.smooth) frame_options.frame.smooth_pressure = true;
     frames = std::make_unique<FrameOutput>(run_directory.string(), "", frame_options);
     for (std::size_t k = 0; k < snapshots.size(); ++k) {
       const FieldSnapshot snapshot = read_vtu(snapshots[k].path);

@@ -180,6 +180,11 @@ std::vector<ParameterSpec> make_table() {
              "top of the fixed speed colour range; 0 = from the case (linear wave, or the dam-break column)",
              [](C& c) -> Real& { return c.picture.speed_max_m_s; }),
 
+      text("picture.pressure_field", "Pressure field", {"particles", "smooth"},
+           "particles: each fluid particle a disc; smooth: the SPH-interpolated field on a pixel grid "
+           "(Wendland kernel, masked outside the water) under the particles",
+           [](C& c) -> std::string& { return c.picture.pressure_field; }),
+
       text("analysis.gauge_1", "Gauge 1", {}, "first wave gauge of the reflection analysis (seaward)",
            [](C& c) -> std::string& { return c.analysis.gauge_1; }),
       text("analysis.gauge_2", "Gauge 2", {}, "second wave gauge", [](C& c) -> std::string& { return c.analysis.gauge_2; }),

@@ -94,6 +94,7 @@ struct PictureSection {
   std::string framing = "flume";      // "flume": the whole tank | "structure": a window ending at the tank's end
   Real window_length_m = 2.0;         // length of the "structure" window (m)
   Real speed_max_m_s = 0.0;           // top of the fixed speed colour range (0: from the case's linear wave)
+  std::string pressure_field = "particles";  // "particles" (discs) | "smooth" (SPH-interpolated on a grid)
 };
 
 // A probe declared in a preset ([[probe]] tables).

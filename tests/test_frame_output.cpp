@@ -365,3 +365,28 @@ TEST_CASE("Frame titles and colour ranges come from the case parameters", "[fram
   chosen.speed_range.maximum = 2.0;
   CHECK(case_frame_options(wave, chosen).speed_range.maximum == 2.0);  // a range given is kept
 }
+
+TEST_CASE("Picture settings from the preset: structure window, speed range, smooth pressure", "[frames]") {
+  SimulationConfig config = load_preset(preset_directory() + "/bench-flume.toml");
+  REQUIRE(config.picture.framing == "structure");
+  config.picture.window_length_m = 1.5;
+  config.picture.pressure_field = "smooth";
+  const FrameOptions options = case_frame_options(config);
+  REQUIRE(options.framing.has_value());
+  // The window ends past the tank's end wall (boundary layers) and starts window_length_m before it.
+  CHECK(options.framing->x_min == Approx(config.tank.length_m - 1.5));
+  CHECK(options.framing->x_max > config.tank.length_m);
+  CHECK(options.framing->x_max < config.tank.length_m + 0.1);
+  CHECK(options.framing->z_min < 0.0);
+  CHECK(options.framing->z_max >= config.structure.height_m);
+  CHECK(options.smooth_pressure);
+  // Speed range of the linear standing wave, H omega / tanh(kd) = 0.67 m/s rounded up to 0.7.
+  CHECK(options.speed_range.maximum == Approx(0.7));
+  config.picture.speed_max_m_s = 1.25;
+  CHECK(case_frame_options(config).speed_range.maximum == Approx(1.25));
+  // A dam break: sqrt(2 g d) of its column, and no framing window by default.
+  SimulationConfig dambreak = load_preset(preset_directory() + "/dambreak.toml");
+  const FrameOptions dam = case_frame_options(dambreak);
+  CHECK_FALSE(dam.framing.has_value());
+  CHECK(dam.speed_range.maximum == Approx(round_up_nicely(std::sqrt(2.0 * 9.81 * dambreak.water.depth_m))));
+}
