@@ -107,3 +107,16 @@ TEST_CASE("An unstable run exits 1 naming time, step, particle and field", "[cli
   CHECK(r.output.find("field ") != std::string::npos);
   CHECK(read(dir / "out" / "status.json").find("\"failed\"") != std::string::npos);
 }
+
+TEST_CASE("bench --json carries the contract's keys and the speed figures", "[cli]") {
+  const Result r = run("bench --dp 0.04 --steps 3 --threads 1 --json");
+  REQUIRE(r.code == 0);
+  for (const char* key : {"\"particles\"", "\"fluid\"", "\"boundary\"", "\"steps\"", "\"sim_s\"", "\"wall_s\"",
+                          "\"wall_per_sim_s\"", "\"ns_per_particle_step\"", "\"threads\"", "\"scheme\"", "\"dt\"",
+                          "\"bytes_per_particle\"", "\"fig9_sweep_estimate_s\"", "\"phase_ms_per_step\""})
+    CHECK(r.output.find(key) != std::string::npos);
+  const Result render = run("bench --dp 0.04 --render --json");
+  REQUIRE(render.code == 0);
+  CHECK(render.output.find("\"render_ms_per_frame\"") != std::string::npos);
+  CHECK(render.output.find("\"panel\"") != std::string::npos);
+}
