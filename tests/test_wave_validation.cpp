@@ -55,8 +55,8 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   config.analysis.window_end_s = 12.0;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
   // Known deficiency at this resolution (issue 3 stays open on it): the face pressure maxima read
-  // 35-47 % below theory while the incident height is within 1 %; 50 % still catches a missing
-  // wave or reflection (the pressure would then be about zero or half).
+  // 14-35 % below theory (alpha = 0) while the incident height is within 3 %; 50 % still catches a
+  // missing wave or reflection (the pressure would then be about zero or half).
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
   print_and_check(validate_wall_pressure(config, dir.string(), tolerances, true));
