@@ -23,9 +23,9 @@ int run_command(const RunOptions& options);
 struct RenderOptions {
   std::string run_directory;
   std::string style = "all";      // pressure | velocity | panel | all
-  int width = 1280;
-  int height = 720;
-  std::string colormap = "viridis";
+  int width = 0;                  // 0: the preset's picture.width_px (default 1280)
+  int height = 0;                 // 0: the preset's picture.height_px (default 720)
+  std::string colormap;           // empty: the preset's picture.colormap (default viridis)
   bool smooth = false;            // SPH-interpolated pressure field (else the preset's picture.pressure_field)
   bool mp4 = false;
   double fps = 0.0;               // frames per second of the video; 0: real time (clamped to 1..60)

@@ -57,6 +57,13 @@ FrameOptions case_frame_options(const SimulationConfig& config, FrameOptions opt
     options.framing = window;
   }
   if (config.picture.pressure_field == "smooth") options.smooth_pressure = true;
+  options.width = config.picture.width_px;
+  options.height = config.picture.height_px;
+  options.colormap = config.picture.colormap;
+  if (config.picture.colour_range == "automatic") {
+    options.pressure_range.mode = RangeMode::automatic;
+    options.speed_range.mode = RangeMode::automatic;
+  }
   ColourRange& speed = options.speed_range;
   if (speed.mode != RangeMode::fixed || !std::isnan(speed.maximum)) return options;
   if (config.picture.speed_max_m_s > 0.0) {

@@ -53,9 +53,12 @@ int main(int argc, char** argv) {
   render_cmd->add_option("run_dir", render.run_directory, "run directory (with run.pvd and vtu/)")->required();
   render_cmd->add_option("--style", render.style, "pressure, velocity, panel or all")
       ->check(CLI::IsMember({"pressure", "velocity", "panel", "all"}));
-  render_cmd->add_option("--width", render.width, "picture width in pixels")->check(CLI::Range(64, 8192));
-  render_cmd->add_option("--height", render.height, "picture height in pixels")->check(CLI::Range(64, 8192));
-  render_cmd->add_option("--colormap", render.colormap, "viridis, jet, coolwarm or greys");
+  render_cmd->add_option("--width", render.width, "picture width in pixels (default: the preset's picture.width_px)")
+      ->check(CLI::Range(64, 8192));
+  render_cmd->add_option("--height", render.height, "picture height in pixels (default: the preset's picture.height_px)")
+      ->check(CLI::Range(64, 8192));
+  render_cmd->add_option("--colormap", render.colormap,
+                         "viridis, jet, coolwarm or greys (default: the preset's picture.colormap)");
   render_cmd->add_flag("--smooth", render.smooth,
                        "draw the SPH-interpolated pressure field on a grid (default: the preset's picture.pressure_field)");
   render_cmd->add_flag("--mp4", render.mp4, "assemble the frames into RUN_DIR/frames/<style>.mp4 with ffmpeg");

@@ -114,7 +114,7 @@ int render_command(const RenderOptions& options) {
     styles = {style};
   }
   const auto names = Colormap::names();
-  if (std::find(names.begin(), names.end(), options.colormap) == names.end()) {
+  if (!options.colormap.empty() && std::find(names.begin(), names.end(), options.colormap) == names.end()) {
     std::cerr << "flumelab render: bad input: --colormap " << options.colormap << " (one of:";
     for (const auto& n : names) std::cerr << " " << n;
     std::cerr << ")\n";
@@ -138,9 +138,6 @@ int render_command(const RenderOptions& options) {
   std::unique_ptr<FrameOutput> frames;
   try {
     FrameOutputOptions frame_options;
-    frame_options.frame.width = options.width;
-    frame_options.frame.height = options.height;
-    frame_options.frame.colormap = options.colormap;
     frame_options.styles = styles;
     // The run's own colour ranges: the preset as run decides them as it did during the run.
     const fs::path preset = run_directory / "preset.toml";
@@ -152,6 +149,10 @@ int render_command(const RenderOptions& options) {
                   << e.what() << "\n";
       }
     }
+    // Command-line settings override the preset's [picture] section.
+    if (options.width > 0) frame_options.frame.width = options.width;
+    if (options.height > 0) frame_options.frame.height = options.height;
+    if (!options.colormap.empty()) frame_options.frame.colormap = options.colormap;
     if (options.smooth) frame_options.frame.smooth_pressure = true;
     frames = std::make_unique<FrameOutput>(run_directory.string(), "", frame_options);
     for (std::size_t k = 0; k < snapshots.size(); ++k) {

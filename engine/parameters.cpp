@@ -185,6 +185,16 @@ std::vector<ParameterSpec> make_table() {
            "(Wendland kernel, masked outside the water) under the particles",
            [](C& c) -> std::string& { return c.picture.pressure_field; }),
 
+      integer("picture.width_px", "Picture width", 64, 8192, "width of the rendered frames in pixels",
+              [](C& c) -> int& { return c.picture.width_px; }),
+      integer("picture.height_px", "Picture height", 64, 8192, "height of the rendered frames in pixels",
+              [](C& c) -> int& { return c.picture.height_px; }),
+      text("picture.colormap", "Colour map", {"viridis", "jet", "coolwarm", "greys"},
+           "colour map of the pressure and speed fields", [](C& c) -> std::string& { return c.picture.colormap; }),
+      text("picture.colour_range", "Colour range", {"fixed", "automatic"},
+           "fixed: one range for every frame of a run, so frames compare; automatic: each frame's own range",
+           [](C& c) -> std::string& { return c.picture.colour_range; }),
+
       text("analysis.gauge_1", "Gauge 1", {}, "first wave gauge of the reflection analysis (seaward)",
            [](C& c) -> std::string& { return c.analysis.gauge_1; }),
       text("analysis.gauge_2", "Gauge 2", {}, "second wave gauge", [](C& c) -> std::string& { return c.analysis.gauge_2; }),

@@ -95,6 +95,10 @@ struct PictureSection {
   Real window_length_m = 2.0;         // length of the "structure" window (m)
   Real speed_max_m_s = 0.0;           // top of the fixed speed colour range (0: from the case's linear wave)
   std::string pressure_field = "particles";  // "particles" (discs) | "smooth" (SPH-interpolated on a grid)
+  int width_px = 1280;                // picture size (render --width/--height override it)
+  int height_px = 720;
+  std::string colormap = "viridis";   // "viridis" | "jet" | "coolwarm" | "greys" (render --colormap overrides it)
+  std::string colour_range = "fixed"; // "fixed": one range for the whole run | "automatic": each frame's own
 };
 
 // A probe declared in a preset ([[probe]] tables).

@@ -382,6 +382,18 @@ TEST_CASE("Picture settings from the preset: structure window, speed range, smoo
   CHECK(options.smooth_pressure);
   // Speed range of the linear standing wave, H omega / tanh(kd) = 0.67 m/s rounded up to 0.7.
   CHECK(options.speed_range.maximum == Approx(0.7));
+  CHECK(options.width == 1280);
+  CHECK(options.colormap == "viridis");
+  CHECK(options.pressure_range.mode == RangeMode::fixed);
+  config.picture.width_px = 640;
+  config.picture.colormap = "jet";
+  config.picture.colour_range = "automatic";
+  const FrameOptions changed = case_frame_options(config);
+  CHECK(changed.width == 640);
+  CHECK(changed.colormap == "jet");
+  CHECK(changed.pressure_range.mode == RangeMode::automatic);
+  CHECK(changed.speed_range.mode == RangeMode::automatic);
+  config.picture.colour_range = "fixed";
   config.picture.speed_max_m_s = 1.25;
   CHECK(case_frame_options(config).speed_range.maximum == Approx(1.25));
   // A dam break: sqrt(2 g d) of its column, and no framing window by default.
