@@ -140,12 +140,12 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
       const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
       density_rate += term.density_rate;
       energy_rate += term.internal_energy_rate;
-      // CSPM moment V_j (r_j - r_i) (x) grad W (uncorrected).
-      const Real v = particle_j.volume;
-      m00 += v * (-g.rx * g.raw_gx);
-      m01 += v * (-g.rx * g.raw_gz);
-      m10 += v * (-g.rz * g.raw_gx);
-      m11 += v * (-g.rz * g.raw_gz);
+      // CSPM moment of the uncorrected gradient.
+      const MomentTerm moment = correction_moment_term(particle_j.volume, g.rx, g.rz, g.raw_gx, g.raw_gz);
+      m00 += moment.m00;
+      m01 += moment.m01;
+      m10 += moment.m10;
+      m11 += moment.m11;
     }
     p.density_rate[i] = density_rate;
     p.internal_energy_rate[i] = p.mass[i] * energy_rate;
@@ -179,11 +179,11 @@ void compute_gradient_corrections(const Kernel& kernel, const NeighbourSearch& s
       const long j = list[m];
       const PairSeparation r = pair_separation(xz, x_i, z_i, j);
       const Real factor = kernel.gradient_factor(r.distance);
-      const Real v = volume[j];
-      m00 += v * (-r.rx * (factor * r.rx));
-      m01 += v * (-r.rx * (factor * r.rz));
-      m10 += v * (-r.rz * (factor * r.rx));
-      m11 += v * (-r.rz * (factor * r.rz));
+      const MomentTerm moment = correction_moment_term(volume[j], r.rx, r.rz, factor * r.rx, factor * r.rz);
+      m00 += moment.m00;
+      m01 += moment.m01;
+      m10 += moment.m10;
+      m11 += moment.m11;
     }
     Mat moment;
     moment << m00, m01, m10, m11;

@@ -14,9 +14,19 @@ struct GradientCorrectionLimits {
   Real maximum_eigenvalue = 1.5;
 };
 
-// One pair's part of the moment matrix M_i.
+// One pair's part of the moment matrix M_i, V_j (r_j - r_i) (x) grad W, in components (the pair
+// loops) and as a matrix.
+struct MomentTerm {
+  Real m00, m01, m10, m11;
+};
+inline MomentTerm correction_moment_term(Real volume_j, Real rx, Real rz, Real gx, Real gz) {
+  return {volume_j * (-rx * gx), volume_j * (-rx * gz), volume_j * (-rz * gx), volume_j * (-rz * gz)};
+}
 inline Mat correction_moment_term(Real volume_j, const Vec& r_ij, const Vec& grad) {
-  return volume_j * ((-r_ij) * grad.transpose());
+  const MomentTerm t = correction_moment_term(volume_j, r_ij.x(), r_ij.y(), grad.x(), grad.y());
+  Mat m;
+  m << t.m00, t.m01, t.m10, t.m11;
+  return m;
 }
 
 // L_i from the accumulated moment matrix; identity when M is badly conditioned.

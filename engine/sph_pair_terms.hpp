@@ -15,10 +15,20 @@ inline InterfaceState pair_interface_state(const Solver& solver, const Vec& e_ij
   return solver.solve(RiemannSide{v_i.dot(e_ij), p_i}, RiemannSide{v_j.dot(e_ij), p_j}, equilibrium_jump);
 }
 
-// Interface velocity vector: the Riemann value along e_ij, the mean velocity across it.
+// Interface velocity vector v*: the Riemann value U* along e_ij, the mean velocity across it.
+struct PlaneVelocity {
+  Real x, z;
+};
+inline PlaneVelocity interface_velocity(Real vix, Real viz, Real vjx, Real vjz, Real ex, Real ez,
+                                        Real interface_normal_velocity) {
+  const Real mean_x = 0.5 * (vix + vjx), mean_z = 0.5 * (viz + vjz);
+  const Real along = interface_normal_velocity - (mean_x * ex + mean_z * ez);
+  return {mean_x + along * ex, mean_z + along * ez};
+}
 inline Vec interface_velocity(const Vec& v_i, const Vec& v_j, const Vec& e_ij, Real interface_normal_velocity) {
-  const Vec mean = 0.5 * (v_i + v_j);
-  return mean + (interface_normal_velocity - mean.dot(e_ij)) * e_ij;
+  const PlaneVelocity v =
+      interface_velocity(v_i.x(), v_i.y(), v_j.x(), v_j.y(), e_ij.x(), e_ij.y(), interface_normal_velocity);
+  return Vec(v.x, v.z);
 }
 
 // Paper eq. 2: one pair's part of d(rho_i)/dt = 2 rho_i sum_j V_j (v_i - v*) . grad,

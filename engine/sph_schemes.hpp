@@ -99,11 +99,8 @@ struct RiemannScheme {
     const Real u_i = i.vx * g.ex + i.vz * g.ez, u_j = j.vx * g.ex + j.vz * g.ez;
     const Real equilibrium = hydrostatic.pressure_jump(g.rx, g.rz, 0.5 * (i.density + j.density));
     const InterfaceState star = solver.solve(RiemannSide{u_i, i.pressure}, RiemannSide{u_j, j.pressure}, equilibrium);
-    // v* = mean velocity across e_ij, the Riemann value U* along it.
-    const Real mean_x = 0.5 * (i.vx + j.vx), mean_z = 0.5 * (i.vz + j.vz);
-    const Real along = star.velocity - (mean_x * g.ex + mean_z * g.ez);
-    const Real star_x = mean_x + along * g.ex, star_z = mean_z + along * g.ez;
-    return {riemann_continuity_term(i.density, j.volume, i.vx - star_x, i.vz - star_z, g.gx, g.gz),
+    const PlaneVelocity v_star = interface_velocity(i.vx, i.vz, j.vx, j.vz, g.ex, g.ez, star.velocity);
+    return {riemann_continuity_term(i.density, j.volume, i.vx - v_star.x, i.vz - v_star.z, g.gx, g.gz),
             internal_energy_rate_term(j.mass, i.pressure_ratio, j.pressure_ratio, i.vx - j.vx, i.vz - j.vz, g.gx,
                                       g.gz)};
   }
