@@ -19,7 +19,7 @@ namespace flumelab {
 // then base + j * stride, which the vectoriser turns into gathers.
 struct PassFields {
   const Real* velocity;         // (vx, vz) per particle: velocity presented in the pair terms
-  const Real* wall_velocity;    // (vx, vz): a boundary particle's own velocity, 0 for fluid (wall work)
+  const Real* own_velocity;     // (vx, vz): each particle's own velocity field (a wall's is its motion)
   const Real* density;
   const Real* pressure;
   const Real* mass;
@@ -86,23 +86,34 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
     const CorrectionMatrix l_i = correction_matrix(f.correction, i);
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
-    const Index* list = search.list_begin(i);
-    const long count = search.list_end(i) - list;
     Real pressure_x = 0.0, pressure_z = 0.0, viscous_x = 0.0, viscous_z = 0.0, wall_power = 0.0;
-#pragma omp simd reduction(+ : pressure_x, pressure_z, viscous_x, viscous_z, wall_power)
-    for (long m = 0; m < count; ++m) {
-      const long j = list[m];
-      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
-      const PairParticle particle_j = pair_particle(f, j);
-      const MomentumTerm term = scheme.momentum(g, particle_i, particle_j);
-      pressure_x += term.pressure_x;
-      pressure_z += term.pressure_z;
-      viscous_x += term.viscous_x;
-      viscous_z += term.viscous_z;
-      // Boundary particles receive the pair force's reaction: its power is the work of moving walls.
-      wall_power += (term.pressure_x + term.viscous_x) * f.wall_velocity[2 * j] +
-                    (term.pressure_z + term.viscous_z) * (f.wall_velocity + 1)[2 * j];
+    Index list[NeighbourSearch::list_chunk];
+    for (const auto *entry = search.list_begin(i), *end = search.list_end(i); entry < end;
+         entry += NeighbourSearch::list_chunk) {
+      const long count = NeighbourSearch::decode_list_chunk(i, entry, end, list);
+      Real px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0, power = 0.0;
+#pragma omp simd reduction(+ : px, pz, vx, vz, power)
+      for (long m = 0; m < count; ++m) {
+        const long j = list[m];
+        const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+        const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
+        const PairParticle particle_j = pair_particle(f, j);
+        const MomentumTerm term = scheme.momentum(g, particle_i, particle_j);
+        px += term.pressure_x;
+        pz += term.pressure_z;
+        vx += term.viscous_x;
+        vz += term.viscous_z;
+        // Boundary particles receive the pair force's reaction: its power is the work of moving
+        // walls (the boundary flag, 0 or 1, zeroes fluid neighbours exactly).
+        const Real wall_x = particle_j.boundary * f.own_velocity[2 * j];
+        const Real wall_z = particle_j.boundary * (f.own_velocity + 1)[2 * j];
+        power += (term.pressure_x + term.viscous_x) * wall_x + (term.pressure_z + term.viscous_z) * wall_z;
+      }
+      pressure_x += px;
+      pressure_z += pz;
+      viscous_x += vx;
+      viscous_z += vz;
+      wall_power += power;
     }
     const Real mass = p.mass[i];
     p.acceleration[i] = Vec(pressure_x + viscous_x, pressure_z + viscous_z) + gravity;
@@ -128,24 +139,34 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
     const CorrectionMatrix l_i = correction_matrix(f.correction, i);
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
-    const Index* list = search.list_begin(i);
-    const long count = search.list_end(i) - list;
     Real density_rate = 0.0, energy_rate = 0.0, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
-#pragma omp simd reduction(+ : density_rate, energy_rate, m00, m01, m10, m11)
-    for (long m = 0; m < count; ++m) {
-      const long j = list[m];
-      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-      const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
-      const PairParticle particle_j = pair_particle(f, j);
-      const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
-      density_rate += term.density_rate;
-      energy_rate += term.internal_energy_rate;
-      // CSPM moment of the uncorrected gradient.
-      const MomentTerm moment = correction_moment_term(particle_j.volume, g.rx, g.rz, g.raw_gx, g.raw_gz);
-      m00 += moment.m00;
-      m01 += moment.m01;
-      m10 += moment.m10;
-      m11 += moment.m11;
+    Index list[NeighbourSearch::list_chunk];
+    for (const auto *entry = search.list_begin(i), *end = search.list_end(i); entry < end;
+         entry += NeighbourSearch::list_chunk) {
+      const long count = NeighbourSearch::decode_list_chunk(i, entry, end, list);
+      Real rate = 0.0, energy = 0.0, a00 = 0.0, a01 = 0.0, a10 = 0.0, a11 = 0.0;
+#pragma omp simd reduction(+ : rate, energy, a00, a01, a10, a11)
+      for (long m = 0; m < count; ++m) {
+        const long j = list[m];
+        const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+        const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
+        const PairParticle particle_j = pair_particle(f, j);
+        const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
+        rate += term.density_rate;
+        energy += term.internal_energy_rate;
+        // CSPM moment of the uncorrected gradient.
+        const MomentTerm moment = correction_moment_term(particle_j.volume, g.rx, g.rz, g.raw_gx, g.raw_gz);
+        a00 += moment.m00;
+        a01 += moment.m01;
+        a10 += moment.m10;
+        a11 += moment.m11;
+      }
+      density_rate += rate;
+      energy_rate += energy;
+      m00 += a00;
+      m01 += a01;
+      m10 += a10;
+      m11 += a11;
     }
     p.density_rate[i] = density_rate;
     p.internal_energy_rate[i] = p.mass[i] * energy_rate;
@@ -171,19 +192,27 @@ void compute_gradient_corrections(const Kernel& kernel, const NeighbourSearch& s
     }
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
-    const Index* list = search.list_begin(i);
-    const long count = search.list_end(i) - list;
     Real m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
-#pragma omp simd reduction(+ : m00, m01, m10, m11)
-    for (long m = 0; m < count; ++m) {
-      const long j = list[m];
-      const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-      const Real factor = kernel.gradient_factor(r.distance);
-      const MomentTerm moment = correction_moment_term(volume[j], r.rx, r.rz, factor * r.rx, factor * r.rz);
-      m00 += moment.m00;
-      m01 += moment.m01;
-      m10 += moment.m10;
-      m11 += moment.m11;
+    Index list[NeighbourSearch::list_chunk];
+    for (const auto *entry = search.list_begin(i), *end = search.list_end(i); entry < end;
+         entry += NeighbourSearch::list_chunk) {
+      const long count = NeighbourSearch::decode_list_chunk(i, entry, end, list);
+      Real a00 = 0.0, a01 = 0.0, a10 = 0.0, a11 = 0.0;
+#pragma omp simd reduction(+ : a00, a01, a10, a11)
+      for (long m = 0; m < count; ++m) {
+        const long j = list[m];
+        const PairSeparation r = pair_separation(xz, x_i, z_i, j);
+        const Real factor = kernel.gradient_factor(r.distance);
+        const MomentTerm moment = correction_moment_term(volume[j], r.rx, r.rz, factor * r.rx, factor * r.rz);
+        a00 += moment.m00;
+        a01 += moment.m01;
+        a10 += moment.m10;
+        a11 += moment.m11;
+      }
+      m00 += a00;
+      m01 += a01;
+      m10 += a10;
+      m11 += a11;
     }
     Mat moment;
     moment << m00, m01, m10, m11;

@@ -1,7 +1,9 @@
 // Cell-linked-list neighbour search: binning, stable counting sort and reordering of all fields.
 #include "engine/neighbour_search.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +15,13 @@ NeighbourSearch::NeighbourSearch(const Vec& domain_min, const Vec& domain_max, R
   if (!(support > 0.0)) throw std::invalid_argument("NeighbourSearch: support must be positive");
   cells_x_ = std::max(1, static_cast<int>(std::ceil((domain_max.x() - domain_min.x()) / cell_size_)));
   cells_z_ = std::max(1, static_cast<int>(std::ceil((domain_max.y() - domain_min.y()) / cell_size_)));
+  z_fastest_ = cells_z_ <= cells_x_;
+  // The stored rebuild positions are single precision: shrink skin/2 by their worst rounding.
+  const Real largest_coordinate = std::max({std::abs(domain_min.x()), std::abs(domain_min.y()),
+                                            std::abs(domain_max.x()), std::abs(domain_max.y())});
+  const Real rounding = 2.0 * largest_coordinate * std::numeric_limits<float>::epsilon();
+  const Real limit = std::max(0.0, 0.5 * skin_ - rounding);
+  stale_limit_squared_ = limit * limit;
   cell_start_.assign(static_cast<std::size_t>(cells_x_) * cells_z_ + 1, 0);
 }
 
@@ -35,9 +44,8 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   const auto& position = particles.position;
   bool stale = force || position_at_rebuild_.size() != n;
   if (!stale) {
-    const Real limit = 0.25 * skin_ * skin_;  // (skin/2)^2
     for (std::size_t i = 0; i < n && !stale; ++i)
-      stale = (position[i] - position_at_rebuild_[i]).squaredNorm() > limit;
+      stale = (position[i] - position_at_rebuild_[i].cast<Real>()).squaredNorm() > stale_limit_squared_;
   }
   if (!stale) return false;
 
@@ -55,7 +63,7 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   particle_cell_.resize(n);
   counts_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Index c = cell_z(position[i]) * cells_x_ + cell_x(position[i]);
+    const Index c = cell_index(cell_x(position[i]), cell_z(position[i]));
     particle_cell_[i] = c;
     ++counts_[c + 1];
   }
@@ -65,9 +73,10 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   for (std::size_t i = 0; i < n; ++i) order_[counts_[particle_cell_[i]]++] = static_cast<Index>(i);
 
   particles.reorder(order_);
-  for (std::size_t k = 0; k < n; ++k) particle_cell_[k] = cell_z(position[k]) * cells_x_ + cell_x(position[k]);
-  position_at_rebuild_ = particles.position;
-  build_lists(position);
+  for (std::size_t k = 0; k < n; ++k) particle_cell_[k] = cell_index(cell_x(position[k]), cell_z(position[k]));
+  position_at_rebuild_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) position_at_rebuild_[k] = position[k].cast<float>();
+  build_lists(position, particles.kind);
   ++rebuilds_;
   return true;
 }
@@ -85,49 +94,65 @@ std::size_t NeighbourSearch::memory_bytes() const {
 }
 
 // Two parallel sweeps over the 3 x 3 cell blocks (count, then fill) so the concatenated lists are
-// the same for any thread count. The counting sweep is vectorised over the candidate rows.
-void NeighbourSearch::build_lists(const std::vector<Vec>& position) {
+// the same for any thread count. The counting sweep is vectorised over the candidate ranges. Only
+// fluid particles get lists: the boundary and filter sums use the cell loops.
+void NeighbourSearch::build_lists(const std::vector<Vec>& position, const std::vector<ParticleKind>& kind) {
   const long long n = static_cast<long long>(position.size());
   const Real reach = support_ + skin_;
   const Real reach_squared = reach * reach;
   const Real* xz = position.data()->data();
   list_offset_.assign(static_cast<std::size_t>(n) + 1, 0);
-  auto rows = [&](Index i, auto&& visit_row) {
+  auto ranges = [&](Index i, auto&& visit_range) {
     const Index c = particle_cell_[i];
-    const int cx = c % cells_x_, cz = c / cells_x_;
-    const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < cells_x_ ? cx + 1 : cells_x_ - 1;
-    const int z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < cells_z_ ? cz + 1 : cells_z_ - 1;
-    for (int z = z0; z <= z1; ++z) visit_row(cell_start_[z * cells_x_ + x0], cell_start_[z * cells_x_ + x1 + 1]);
+    for_each_block_range(cell_of_index_x(c), cell_of_index_z(c), visit_range);
   };
-#pragma omp parallel for schedule(static)
+  // Largest |j - i| over the candidates: every list entry must fit a 16-bit offset.
+  constexpr long long largest_offset = std::numeric_limits<ListEntry>::max();
+  long long widest = 0;
+#pragma omp parallel for schedule(static) reduction(max : widest)
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
+    if (!is_fluid(kind[i])) continue;
     const Real x = xz[2 * i], z = xz[2 * i + 1];
-    Index count = 0;
-    rows(i, [&](Index begin, Index end) {
+    Index count = 0, lowest = i, highest = i;
+    ranges(i, [&](Index begin, Index end) {
+      if (begin < end) {
+        lowest = std::min(lowest, begin);
+        highest = std::max(highest, end - 1);
+      }
 #pragma omp simd reduction(+ : count)
       for (Index j = begin; j < end; ++j) {
         const Real dx = x - xz[2 * j], dz = z - xz[2 * j + 1];
         count += static_cast<Index>(dx * dx + dz * dz < reach_squared);
       }
     });
+    widest = std::max(widest, static_cast<long long>(std::max(i - lowest, highest - i)));
     list_offset_[i + 1] = count - 1;  // less i itself
   }
+  if (widest > largest_offset) {
+    std::ostringstream message;
+    message << "neighbour lists: a particle's neighbours lie up to " << widest
+            << " storage places away, more than the 16-bit list entries hold (" << largest_offset
+            << "); the domain's shorter side has " << std::min(cells_x_, cells_z_)
+            << " cells. Use a larger sph.dp_m or a smaller tank.";
+    throw std::out_of_range(message.str());
+  }
   for (long long k = 0; k < n; ++k) list_offset_[k + 1] += list_offset_[k];
-  // Grow by 10 % headroom, not by the vector's doubling: the lists are the largest array.
+  // Grow by 5 % headroom, not by the vector's doubling: the lists are the largest array.
   const std::size_t entries = static_cast<std::size_t>(list_offset_[n]);
-  if (entries > list_.capacity()) list_.reserve(entries + entries / 10);
+  if (entries > list_.capacity()) list_.reserve(entries + entries / 20);
   list_.resize(entries);
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
+    if (!is_fluid(kind[i])) continue;
     const Real x = xz[2 * i], z = xz[2 * i + 1];
-    Index* out = list_.data() + list_offset_[i];
+    ListEntry* out = list_.data() + list_offset_[i];
     Index count = 0;
-    rows(i, [&](Index begin, Index end) {
+    ranges(i, [&](Index begin, Index end) {
       for (Index j = begin; j < end; ++j) {
         const Real dx = x - xz[2 * j], dz = z - xz[2 * j + 1];
-        if ((dx * dx + dz * dz < reach_squared) & (j != i)) out[count++] = j;
+        if ((dx * dx + dz * dz < reach_squared) & (j != i)) out[count++] = static_cast<ListEntry>(j - i);
       }
     });
   }

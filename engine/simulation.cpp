@@ -150,9 +150,8 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
                              const std::vector<Vec>& body_acceleration, bool no_slip,
                              std::vector<Vec>& presented_velocity, std::vector<Real>& volume,
                              std::vector<Real>& inverse_density, std::vector<Real>& pressure_ratio,
-                             std::vector<Vec>& wall_velocity, std::vector<Real>& boundary_flag) {
+                             std::vector<Real>& boundary_flag) {
   const std::size_t n = p.size();
-  wall_velocity.resize(n);
   boundary_flag.resize(n);
   presented_velocity.resize(n);
   volume.resize(n);
@@ -163,7 +162,6 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
     if (!is_fluid(p.kind[k])) continue;
     p.pressure[k] = eos.pressure(p.density[k]);
     presented_velocity[k] = p.velocity[k];
-    wall_velocity[k] = Vec::Zero();
     boundary_flag[k] = 0.0;
     inverse_density[k] = 1.0 / p.density[k];
     volume[k] = p.mass[k] * inverse_density[k];
@@ -185,7 +183,6 @@ void compute_boundary_states(const Kernel& kernel, const NeighbourSearch& search
     p.pressure[w] = pressure;
     p.density[w] = sums.weight > 0.0 ? eos.density(pressure) : eos.rest_density;
     presented_velocity[w] = wall_presented_velocity(sums, p.velocity[w], no_slip);
-    wall_velocity[w] = p.velocity[w];
     boundary_flag[w] = 1.0;
     inverse_density[w] = 1.0 / p.density[w];
     volume[w] = p.mass[w] * inverse_density[w];
@@ -211,7 +208,7 @@ void Simulation::prepare_pass(bool update_correction) {
         timers_.time(boundary_phase, [&] {
           compute_boundary_states(kernel, search_, particles_, eos_, gravity_, impl.body_acceleration, impl.no_slip,
                                   extrapolated_velocity_, volume_, inverse_density_, pressure_ratio_,
-                                  wall_velocity_, boundary_flag_);
+                                  boundary_flag_);
         });
         if (impl.kernel_correction && update_correction)
           timers_.time(correction_phase,
@@ -225,7 +222,7 @@ void Simulation::prepare_pass(bool update_correction) {
 void Simulation::run_pass(bool momentum) {
   auto& impl = *implementation_;
   ParticleFields& p = particles_;
-  const PassFields fields{extrapolated_velocity_.data()->data(), wall_velocity_.data()->data(), p.density.data(),
+  const PassFields fields{extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
                           p.pressure.data(),  p.mass.data(),           volume_.data(),
                           inverse_density_.data(), pressure_ratio_.data(), boundary_flag_.data(),
                           p.gradient_correction.data()->data()};
@@ -263,12 +260,10 @@ std::size_t Simulation::memory_bytes() const {
     bytes += array.capacity() * sizeof(array[0]);
   });
   auto add = [&](const auto& array) { bytes += array.capacity() * sizeof(array[0]); };
-  add(scratch_density_);
   add(extrapolated_velocity_);
   add(volume_);
   add(inverse_density_);
   add(pressure_ratio_);
-  add(wall_velocity_);
   add(boundary_flag_);
   add(next_correction_);
   return bytes + search_.memory_bytes();
@@ -382,14 +377,17 @@ void Simulation::apply_density_filter() {
   timers_.time(neighbour_phase, [&] { search_.update(particles_); });
   ParticleFields& p = particles_;
   const std::size_t n = p.size();
-  scratch_density_.resize(n);
+  // The filtered densities go into pressure_ratio_ as scratch: the next step's boundary phase
+  // recomputes it from the densities before anything reads it.
+  std::vector<Real>& filtered = pressure_ratio_;
+  filtered.resize(n);
   std::visit(
       [&](const auto& kernel) {
 #pragma omp parallel for schedule(static)
         for (long long k = 0; k < static_cast<long long>(n); ++k) {
           const Index i = static_cast<Index>(k);
           if (!is_fluid(p.kind[i])) {
-            scratch_density_[i] = p.density[i];
+            filtered[i] = p.density[i];
             continue;
           }
           Real mass_sum = 0.0;
@@ -399,12 +397,12 @@ void Simulation::apply_density_filter() {
             mass_sum += p.mass[j] * w;
             volume_sum += p.mass[j] / p.density[j] * w;
           });
-          scratch_density_[i] = volume_sum > 0.0 ? mass_sum / volume_sum : p.density[i];
+          filtered[i] = volume_sum > 0.0 ? mass_sum / volume_sum : p.density[i];
         }
       },
       implementation_->kernel);
   for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(p.kind[i])) p.density[i] = scratch_density_[i];
+    if (is_fluid(p.kind[i])) p.density[i] = filtered[i];
 }
 
 void Simulation::check_guards() const {

@@ -87,12 +87,10 @@ class Simulation {
   std::vector<std::unique_ptr<BodyMotion>> motions_;
   std::unique_ptr<Implementation> implementation_;
   PhaseTimers timers_;
-  std::vector<Real> scratch_density_;
   std::vector<Vec> extrapolated_velocity_;  // velocity each particle presents in pair terms
   std::vector<Real> volume_;                // m / rho of each particle, per evaluation
   std::vector<Real> inverse_density_;       // 1 / rho
-  std::vector<Real> pressure_ratio_;        // p / rho^2
-  std::vector<Vec> wall_velocity_;          // a boundary particle's own velocity, 0 for fluid
+  std::vector<Real> pressure_ratio_;        // p / rho^2 (the density filter's scratch between steps)
   std::vector<Real> boundary_flag_;         // 1 for boundary particles, 0 for fluid
   std::vector<Mat> next_correction_;        // CSPM matrices gathered by the continuity pass
   std::size_t fluid_count_ = 0;

@@ -104,3 +104,78 @@ TEST_CASE("A particle outside the domain is reported", "[neighbours]") {
   NeighbourSearch search(Vec(0, 0), Vec(1, 1), 0.1);
   REQUIRE_THROWS_AS(search.update(p, true), std::out_of_range);
 }
+
+namespace {
+
+// The neighbours (within the support) held in fluid particle i's Verlet list, checking that the
+// list has no duplicates, never i itself, and only valid storage indices.
+std::set<Index> listed_neighbours(const NeighbourSearch& search, const ParticleFields& p, Index i) {
+  std::set<Index> listed, within;
+  for (const auto* e = search.list_begin(i); e != search.list_end(i); ++e) {
+    const Index j = i + static_cast<Index>(*e);
+    REQUIRE(j >= 0);
+    REQUIRE(j < static_cast<Index>(p.size()));
+    REQUIRE(j != i);
+    REQUIRE(listed.insert(j).second);
+    if ((p.position[i] - p.position[j]).norm() < search.support()) within.insert(j);
+  }
+  return within;
+}
+
+}  // namespace
+
+TEST_CASE("Verlet lists hold exactly the brute-force neighbours, in both cell orderings", "[neighbours]") {
+  std::mt19937 rng(2024);
+  // A long, low domain (cells numbered along z first) and a tall, narrow one (along x first).
+  for (const auto& [lo, hi] : {std::pair<Vec, Vec>{Vec(0, 0), Vec(2.0, 0.3)}, std::pair<Vec, Vec>{Vec(0, 0), Vec(0.3, 2.0)}}) {
+    ParticleFields p = random_particles(4000, rng, lo, hi);
+    const double support = 0.03, skin = 0.1;
+    NeighbourSearch search(lo, hi, support, skin);
+    search.update(p, true);
+    std::normal_distribution<double> jitter(0.0, 0.0003);
+    std::size_t checked = 0, neighbours = 0;
+    for (int round = 0; round < 12; ++round) {
+      for (Index i = 0; i < static_cast<Index>(p.size()); ++i) {
+        if (!is_fluid(p.kind[i])) {
+          REQUIRE(search.list_begin(i) == search.list_end(i));  // boundary particles have no lists
+          continue;
+        }
+        std::set<Index> brute;
+        for (Index j = 0; j < static_cast<Index>(p.size()); ++j)
+          if (j != i && (p.position[i] - p.position[j]).norm() < support) brute.insert(j);
+        REQUIRE(listed_neighbours(search, p, i) == brute);
+        ++checked;
+        neighbours += brute.size();
+      }
+      // Move everything by less than the skin between checks; the search rebuilds when needed.
+      for (auto& r : p.position)
+        r = (r + Vec(jitter(rng), jitter(rng))).cwiseMax(lo).cwiseMin(hi);
+      search.update(p);
+    }
+    REQUIRE(search.rebuild_count() > 1);
+    REQUIRE(neighbours > 2 * checked);
+  }
+}
+
+TEST_CASE("A domain too wide for 16-bit list offsets is a clear error", "[neighbours]") {
+  // 1200 x 1200 cells, four columns of them filled with 30 particles each: a particle's
+  // neighbours in the next column lie about 1200 x 30 = 36,000 storage places away.
+  const double cell = 0.01;
+  const int side = 1200;
+  ParticleFields p;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < side; ++b)
+      for (int k = 0; k < 30; ++k)
+        p.add(Vec((a + (k % 6 + 0.5) / 6.0) * cell, (b + (k / 6 + 0.5) / 5.0) * cell), Vec::Zero(), 1000.0, 1.0,
+              ParticleKind::fluid, 0);
+  NeighbourSearch search(Vec(0, 0), Vec(side * cell, side * cell), cell, 0.0);
+  try {
+    search.update(p, true);
+    FAIL("expected an error");
+  } catch (const std::out_of_range& e) {
+    const std::string message = e.what();
+    INFO(message);
+    REQUIRE(message.find("16-bit") != std::string::npos);
+    REQUIRE(message.find("sph.dp_m") != std::string::npos);
+  }
+}
