@@ -20,6 +20,7 @@ PistonSettings piston_settings(const SimulationConfig& c) {
   s.ramp_periods = c.wavemaker.ramp_periods;
   s.absorption = c.wavemaker.absorption == "on";
   s.drift_correction_periods = c.wavemaker.drift_correction_periods;
+  s.gauge_offset = c.wavemaker.absorption_gauge_offset_m;
   return s;
 }
 

@@ -14,6 +14,7 @@ PistonWavemaker::PistonWavemaker(PistonSettings settings, std::function<double(d
   // amplitude U m1 / w (m1 = H/S), so a reflected wave eta_R is absorbed by dU = -w eta_R / m1.
   // In shallow water m1 -> kd and the gain becomes sqrt(g/d), the classic AWAS value.
   absorption_gain_ = omega_ / piston_height_to_stroke(settings_.wave.kd());
+  travel_time_ = settings_.gauge_offset > 0.0 ? settings_.gauge_offset / settings_.wave.phase_speed : 0.0;
 }
 
 double PistonWavemaker::ramp(double t) const {
@@ -63,10 +64,24 @@ void PistonWavemaker::advance(Real t) {
   correction_time_ = t;
   if (!settings_.absorption || !measure_elevation_) return;
   const double measured = measure_elevation_(displacement(t).x());
-  if (!std::isfinite(measured)) return;
-  const double reflected = measured - target_elevation(t);
+  if (!std::isfinite(measured) && travel_time_ == 0.0) return;  // no reading now: keep the correction
+  if (std::isfinite(measured)) readings_.emplace_back(t, measured);
+  // At the gauge the returning wave is tau ahead of the paddle and the paddle's wave tau behind, so
+  // the reading of tau ago holds the reflected wave at the paddle now plus the outgoing wave of
+  // 2 tau ago, which under absorption is the target (linear, design frequency). With the offset
+  // read as if it were zero, a 0.05 m offset at kd = 2.5 sends back 16 % of the returning wave.
+  const double then = t - travel_time_;
+  while (readings_.size() > 1 && readings_[1].first <= then) readings_.pop_front();
+  if (readings_.empty() || readings_.front().first > then) return;  // no reading old enough yet
+  double reading = readings_.front().second;
+  if (readings_.size() > 1 && readings_.front().first < then) {
+    const auto& [t0, e0] = readings_[0];
+    const auto& [t1, e1] = readings_[1];
+    reading = e0 + (e1 - e0) * (then - t0) / (t1 - t0);
+  }
+  reflected_ = reading - target_elevation(t - 2.0 * travel_time_);
   const double drift_time = settings_.drift_correction_periods * settings_.wave.period;
-  correction_velocity_ = -absorption_gain_ * reflected - correction_displacement_ / drift_time;
+  correction_velocity_ = -absorption_gain_ * reflected_ - correction_displacement_ / drift_time;
 }
 
 double PistonWavemaker::largest_excursion() const {

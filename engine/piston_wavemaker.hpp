@@ -1,11 +1,16 @@
 // Piston wavemaker: Biesel (1951) first-order transfer, optional Madsen (1971) second-order
 // paddle motion, a smooth start ramp, and active absorption after Schaffer & Klopman (2000)
 // (AWAS-style velocity correction from the elevation measured at the paddle) with drift control.
+// The absorption gauge sits a little in front of the paddle: its reading is moved to the paddle
+// by the travel time of the design wave (the reflected wave reaches the gauge first, the paddle's
+// own wave reaches it later), so the offset does not re-reflect part of the returning wave.
 #pragma once
 #include "engine/body_motion.hpp"
 #include "engine/linear_wave_theory.hpp"
 
+#include <deque>
 #include <functional>
+#include <utility>
 
 namespace flumelab {
 
@@ -15,6 +20,7 @@ struct PistonSettings {
   double ramp_periods = 2.0;
   bool absorption = true;
   double drift_correction_periods = 4.0;
+  double gauge_offset = 0.0;     // m: how far in front of the paddle measure_elevation samples
 };
 
 // Horizontal paddle motion X(t) = ramp(t) [(S/2) sin wt + S2 sin 2wt] + absorption correction.
@@ -31,6 +37,9 @@ class PistonWavemaker : public BodyMotion {
 
   // The target (incident) elevation at the paddle: ramp(t) (H/2) cos wt.
   double target_elevation(double time) const;
+  // The reflected elevation at the paddle now, estimated from the gauge: the reading of one travel
+  // time tau = offset / c ago less the target wave of 2 tau ago (0 before the first reading).
+  double reflected_elevation() const { return reflected_; }
   double stroke() const { return stroke_; }
   double second_harmonic_amplitude() const { return second_amplitude_; }
   double correction_displacement() const { return correction_displacement_; }
@@ -52,6 +61,9 @@ class PistonWavemaker : public BodyMotion {
   double correction_velocity_ = 0.0;
   double correction_displacement_ = 0.0;
   double correction_time_ = 0.0;     // time of the last correction update
+  double travel_time_ = 0.0;         // s: gauge offset / phase speed of the design wave
+  double reflected_ = 0.0;
+  std::deque<std::pair<double, double>> readings_;  // (time, gauge elevation) of the last travel time
 };
 
 }  // namespace flumelab

@@ -9,6 +9,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
 #include <cstdio>
 
 using namespace flumelab;
@@ -77,6 +82,72 @@ TEST_CASE("Active absorption pushes against the reflected wave and holds the mea
     paddle.advance(now);
   }
   REQUIRE(paddle.correction_displacement() == Approx(-gain * reflected * tau).epsilon(0.02));
+}
+
+namespace {
+
+// Re-reflection of a paddle with absorption in a linear flume model: the paddle's outgoing wave at
+// its face is U/G + R (a paddle at rest reflects the returning wave R fully), and the gauge
+// `offset` in front reads the outgoing wave of one travel time ago plus R of one travel time
+// ahead. Returns the largest |outgoing - target| over the last five periods, over |R|.
+// `paddle_offset` is the offset the paddle is told (0: it reads the gauge as if at the face).
+double rereflection(double offset, bool absorption, double paddle_offset) {
+  PistonSettings s;
+  s.wave = make_linear_wave(0.8, 0.08, 0.4);  // paper section 2.2: kd = 2.55
+  s.ramp_periods = 2.0;
+  s.absorption = absorption;
+  s.gauge_offset = paddle_offset;
+  const double gain = s.wave.angular_frequency / piston_height_to_stroke(s.wave.kd());
+  const double tau = offset / s.wave.phase_speed, w = s.wave.angular_frequency;
+  const double returning = 0.3 * 0.5 * s.wave.height;  // a structure reflecting 30 %
+  // The returning wave builds up over two periods from t = 4 s, as a reflection does.
+  auto reflected = [&](double t) {
+    const double build = std::clamp((t - 4.0) / (2.0 * s.wave.period), 0.0, 1.0);
+    return returning * 0.5 * (1.0 - std::cos(M_PI * build)) * std::cos(w * t + 1.1);
+  };
+  std::vector<std::pair<double, double>> outgoing;  // (time, outgoing elevation at the face)
+  auto outgoing_at = [&](double t) {
+    if (outgoing.empty() || t <= outgoing.front().first) return 0.0;
+    auto it = std::lower_bound(outgoing.begin(), outgoing.end(), std::make_pair(t, -1e300));
+    if (it == outgoing.end()) return outgoing.back().second;
+    const auto& [t1, e1] = *it;
+    const auto& [t0, e0] = *(it - 1);
+    return e0 + (e1 - e0) * (t - t0) / (t1 - t0);
+  };
+  double now = 0.0;
+  PistonWavemaker paddle(s, [&](double) { return outgoing_at(now - tau) + reflected(now + tau); });
+  const double dt = 2e-4;
+  double worst = 0.0;
+  for (int k = 1; now < 20.0; ++k) {
+    now = k * dt;
+    paddle.advance(now);
+    const double out = paddle.velocity(now).x() / gain + reflected(now);
+    outgoing.emplace_back(now, out);
+    if (now > 20.0 - 5 * s.wave.period) worst = std::max(worst, std::abs(out - paddle.target_elevation(now)));
+  }
+  return worst / returning;
+}
+
+}  // namespace
+
+TEST_CASE("Absorption with the gauge in front of the paddle re-reflects almost nothing", "[wavemaker]") {
+  // Without absorption the paddle sends the returning wave back whole; with the gauge at the face
+  // the design-frequency absorption is exact; with the 0.05 m offset of the presets the travel-time
+  // correction keeps it so. Reading the offset gauge as if it sat at the face re-reflects 16 % of
+  // the returning wave and shifts the generated wave's phase: together 54 % of it here.
+  const double none = rereflection(0.05, false, 0.05);
+  const double at_face = rereflection(0.0, true, 0.0);
+  const double naive = rereflection(0.05, true, 0.0);
+  const double offset = rereflection(0.05, true, 0.05);
+  const double far = rereflection(0.15, true, 0.15);
+  std::printf("re-reflection of a returning wave: no absorption %.3f, gauge at face %.4f, 0.05 m read as at the "
+              "face %.4f, 0.05 m %.4f, 0.15 m %.4f\n",
+              none, at_face, naive, offset, far);
+  CHECK(none == Approx(1.0).margin(0.02));
+  CHECK(at_face < 0.03);  // what is left: the drift correction's small phase lead
+  CHECK(naive > 0.3);     // the error this test guards against
+  CHECK(offset < 0.04);
+  CHECK(far < naive);     // farther gauges do worse (a neutral 2-tau feedback loop): keep it close
 }
 
 TEST_CASE("Probes on still water: gauge at zero, hydrostatic wall pressure, zero velocity", "[probes]") {
