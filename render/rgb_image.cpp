@@ -1,14 +1,16 @@
-// 8-bit RGB pictures in memory and their PNG files (through vtkPNGWriter / vtkPNGReader).
+// 8-bit RGB pictures in memory and their PNG files (written with libpng, read with vtkPNGReader).
 #include "render/rgb_image.hpp"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <png.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -38,25 +40,32 @@ int colour_distance(const RgbPixel& a, const RgbPixel& b) {
   return std::max({std::abs(a.red - b.red), std::abs(a.green - b.green), std::abs(a.blue - b.blue)});
 }
 
+// Written with libpng directly: one "sub" row filter and zlib's fastest level. The frames are
+// large flat areas, so this is nearly as small as libpng's adaptive filters at its default level
+// and several times faster (measured in the README), which matters at one picture per output.
 void write_png(const RgbImage& image, const std::string& path) {
   if (image.empty()) throw std::runtime_error("write_png: empty image for " + path);
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(image.width, image.height, 1);
-  vtkNew<vtkUnsignedCharArray> scalars;
-  scalars->SetNumberOfComponents(3);
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(image.width) * image.height);
-  // VTK images start at the bottom row.
-  const std::size_t row_bytes = 3 * static_cast<std::size_t>(image.width);
-  for (int row = 0; row < image.height; ++row) {
-    std::memcpy(scalars->GetPointer(0) + row_bytes * (image.height - 1 - row), image.pixels.data() + row_bytes * row,
-                row_bytes);
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) throw std::runtime_error("write_png: could not open " + path + " for writing");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    throw std::runtime_error("write_png: could not write " + path);
   }
-  data->GetPointData()->SetScalars(scalars);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(data);
-  writer->Write();
-  if (writer->GetErrorCode() != 0) throw std::runtime_error("write_png: could not write " + path);
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, 1);
+  png_write_info(png, info);
+  const std::size_t row_bytes = 3 * static_cast<std::size_t>(image.width);
+  for (int row = 0; row < image.height; ++row)
+    png_write_row(png, const_cast<png_bytep>(image.pixels.data() + row_bytes * row));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(file) != 0) throw std::runtime_error("write_png: could not write " + path);
 }
 
 RgbImage read_png(const std::string& path) {

@@ -9,7 +9,7 @@ FLUMELAB_BUILD="${FLUMELAB_BUILD:-$FLUMELAB_ROOT/build}"
 FLUMELAB_PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libvtk9-dev libosmesa6-dev libimgui-dev libglfw3-dev libhdf5-dev
-  catch2 libtomlplusplus-dev libcli11-dev
+  catch2 libtomlplusplus-dev libcli11-dev libpng-dev
 )
 
 install_packages() {
