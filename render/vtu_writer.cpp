@@ -160,7 +160,7 @@ void write_vtu(const FieldView& view, const std::string& path) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
-  writer->SetCompressionLevel(1);  // fastest zlib level (measured in the README); any reader of zlib VTU reads it
+  writer->SetCompressionLevel(1);  // fastest zlib level: 46-48 instead of 76-80 ms per snapshot (README)
   writer->SetHeaderTypeToUInt64();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
     throw std::runtime_error("write_vtu: could not write " + path);
