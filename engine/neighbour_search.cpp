@@ -73,9 +73,11 @@ bool NeighbourSearch::update(ParticleFields& particles, bool force) {
   for (std::size_t i = 0; i < n; ++i) order_[counts_[particle_cell_[i]]++] = static_cast<Index>(i);
 
   particles.reorder(order_);
-  for (std::size_t k = 0; k < n; ++k) particle_cell_[k] = cell_index(cell_x(position[k]), cell_z(position[k]));
   position_at_rebuild_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) position_at_rebuild_[k] = position[k].cast<float>();
+  for (std::size_t k = 0; k < n; ++k) {
+    particle_cell_[k] = cell_index(cell_x(position[k]), cell_z(position[k]));
+    position_at_rebuild_[k] = position[k].cast<float>();
+  }
   build_lists(position, particles.kind);
   ++rebuilds_;
   return true;

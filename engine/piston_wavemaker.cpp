@@ -64,8 +64,8 @@ void PistonWavemaker::advance(Real t) {
   correction_time_ = t;
   if (!settings_.absorption || !measure_elevation_) return;
   const double measured = measure_elevation_(displacement(t).x());
-  if (!std::isfinite(measured) && travel_time_ == 0.0) return;  // no reading now: keep the correction
-  if (std::isfinite(measured)) readings_.emplace_back(t, measured);
+  if (!std::isfinite(measured)) return;  // no reading now (gauge dry): keep the correction
+  readings_.emplace_back(t, measured);
   // At the gauge the returning wave is tau ahead of the paddle and the paddle's wave tau behind, so
   // the reading of tau ago holds the reflected wave at the paddle now plus the outgoing wave of
   // 2 tau ago, which under absorption is the target (linear, design frequency). With the offset
@@ -79,9 +79,9 @@ void PistonWavemaker::advance(Real t) {
     const auto& [t1, e1] = readings_[1];
     reading = e0 + (e1 - e0) * (then - t0) / (t1 - t0);
   }
-  reflected_ = reading - target_elevation(t - 2.0 * travel_time_);
+  const double reflected = reading - target_elevation(t - 2.0 * travel_time_);
   const double drift_time = settings_.drift_correction_periods * settings_.wave.period;
-  correction_velocity_ = -absorption_gain_ * reflected_ - correction_displacement_ / drift_time;
+  correction_velocity_ = -absorption_gain_ * reflected - correction_displacement_ / drift_time;
 }
 
 double PistonWavemaker::largest_excursion() const {

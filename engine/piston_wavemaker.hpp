@@ -37,9 +37,6 @@ class PistonWavemaker : public BodyMotion {
 
   // The target (incident) elevation at the paddle: ramp(t) (H/2) cos wt.
   double target_elevation(double time) const;
-  // The reflected elevation at the paddle now, estimated from the gauge: the reading of one travel
-  // time tau = offset / c ago less the target wave of 2 tau ago (0 before the first reading).
-  double reflected_elevation() const { return reflected_; }
   double stroke() const { return stroke_; }
   double second_harmonic_amplitude() const { return second_amplitude_; }
   double correction_displacement() const { return correction_displacement_; }
@@ -62,7 +59,6 @@ class PistonWavemaker : public BodyMotion {
   double correction_displacement_ = 0.0;
   double correction_time_ = 0.0;     // time of the last correction update
   double travel_time_ = 0.0;         // s: gauge offset / phase speed of the design wave
-  double reflected_ = 0.0;
   std::deque<std::pair<double, double>> readings_;  // (time, gauge elevation) of the last travel time
 };
 
