@@ -24,7 +24,8 @@ struct CaseRunResult {
   std::size_t vtu_steps = 0;     // .vtu files written
   double vtu_ms = 0.0;           // total time writing them
   int frame_outputs = 0;         // outputs rendered (each one PNG per style)
-  double frame_ms = 0.0;         // total time rendering and writing the frames
+  double frame_ms = 0.0;         // time the run waited for its frames (drawing, handing over to the PNG thread)
+  double frame_png_ms = 0.0;     // PNG encoding on the background thread, overlapping the run
 };
 
 // Throws PresetError (exit 2) when RUN_DIR holds a run and !overwrite, SimulationFailure (exit 1)

@@ -188,14 +188,22 @@ FrameOutput::FrameOutput(const std::string& run_directory, std::string title, co
 void FrameOutput::write_frames(const FieldView& view, int index) {
   const auto start = Clock::now();
   for (FrameStyle style : styles_) {
-    renderer_.write_png(view, style, (fs::path(directory_) / frame_file_name(style, index)).string());
+    writer_.write(renderer_.render_in_place(view, style), (fs::path(directory_) / frame_file_name(style, index)).string());
   }
   ++frames_;
+  milliseconds_ += elapsed_ms(start);
+}
+
+void FrameOutput::finish() {
+  const auto start = Clock::now();
+  writer_.finish();
   milliseconds_ += elapsed_ms(start);
 }
 
 void FrameOutput::on_output(const Simulation& simulation, int output_index) {
   write_frames(simulation_view(simulation, title_), output_index);
 }
+
+void FrameOutput::on_finish(const Simulation&) { finish(); }
 
 }  // namespace flumelab

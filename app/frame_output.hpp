@@ -4,6 +4,7 @@
 #include "engine/runner.hpp"
 #include "engine/simulation_config.hpp"
 
+#include "render/background_png_writer.hpp"
 #include "render/field_renderer.hpp"
 #include "render/field_snapshot.hpp"
 #include "render/vtu_writer.hpp"
@@ -68,17 +69,23 @@ struct FrameOutputOptions {
 };
 
 // Renders RUN_DIR/frames/<style>_NNNNN.png for every output with one FieldRenderer for the whole run
-// (fixed colour ranges and framing, taken from the first frame). NNNNN is the output index.
+// (fixed colour ranges and framing, taken from the first frame). NNNNN is the output index. The
+// PNG files are encoded on a background thread (BackgroundPngWriter): the run goes on while the
+// last pictures of an output are compressed; finish() (called at the run's end) waits for them.
 class FrameOutput : public RunObserver {
  public:
   FrameOutput(const std::string& run_directory, std::string title, const FrameOutputOptions& options = {});
   void on_output(const Simulation& simulation, int output_index) override;
+  void on_finish(const Simulation& simulation) override;
 
   // Renders one view into the frames directory (used by `flumelab render` too).
   void write_frames(const FieldView& view, int index);
+  // Waits until every picture is on disk; throws std::runtime_error naming a file that failed.
+  void finish();
 
   int frames() const { return frames_; }                 // outputs rendered
-  double milliseconds() const { return milliseconds_; }  // total render + PNG time
+  double milliseconds() const { return milliseconds_; }  // time the caller waited: drawing, handing over, finish()
+  double encode_milliseconds() const { return writer_.encode_milliseconds(); }  // PNG time on the worker
   const FieldRenderer& renderer() const { return renderer_; }
   const std::string& directory() const { return directory_; }
 
@@ -87,6 +94,7 @@ class FrameOutput : public RunObserver {
   std::string title_;
   std::vector<FrameStyle> styles_;
   FieldRenderer renderer_;
+  BackgroundPngWriter writer_{3};  // one output's pictures
   int frames_ = 0;
   double milliseconds_ = 0.0;
 };

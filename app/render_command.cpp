@@ -159,14 +159,18 @@ int render_command(const RenderOptions& options) {
       const FieldSnapshot snapshot = read_vtu(snapshots[k].path);
       frames->write_frames(snapshot.view(), static_cast<int>(k));
     }
+    frames->finish();
   } catch (const std::exception& e) {
     std::cerr << "flumelab render: " << e.what() << "\n";
     return 1;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "rendered %zu snapshots x %zu styles into %s in %.1f s (%.1f ms per picture, reading included)\n",
-               snapshots.size(), styles.size(), frames->directory().c_str(), seconds,
-               1000.0 * seconds / static_cast<double>(snapshots.size() * styles.size()));
+  const double pictures = static_cast<double>(snapshots.size() * styles.size());
+  std::fprintf(stderr,
+               "rendered %zu snapshots x %zu styles into %s in %.1f s (%.1f ms per picture, reading included; "
+               "PNG encoding %.1f ms per picture on its own thread)\n",
+               snapshots.size(), styles.size(), frames->directory().c_str(), seconds, 1000.0 * seconds / pictures,
+               frames->encode_milliseconds() / pictures);
 
   if (!options.mp4) return 0;
   if (ffmpeg.empty()) {

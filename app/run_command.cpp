@@ -92,6 +92,7 @@ CaseRunResult run_case(const SimulationConfig& config, const std::string& run_di
   if (frames) {
     result.frame_outputs = frames->frames();
     result.frame_ms = frames->milliseconds();
+    result.frame_png_ms = frames->encode_milliseconds();
   }
   result.particles = simulation.particles().size();
   result.fluid = simulation.fluid_count();
@@ -107,6 +108,7 @@ CaseRunResult run_case(const SimulationConfig& config, const std::string& run_di
     if (vtu) out << ", \"vtu_steps\": " << result.vtu_steps << ", \"vtu_ms\": " << result.vtu_ms;
     if (frames)
       out << ", \"frame_outputs\": " << result.frame_outputs << ", \"frame_ms\": " << result.frame_ms
+          << ", \"frame_png_ms\": " << result.frame_png_ms
           << ", \"frame_styles\": " << outputs.frame_options.styles.size();
     out << "}\n";
   }

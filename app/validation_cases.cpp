@@ -123,11 +123,11 @@ std::vector<ValidationRow> validate_dambreak(const SimulationConfig& config, boo
 std::string format_validation_table(const std::vector<ValidationRow>& rows) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-34s %-40s %12s %10s %12s %9s %9s  %s\n", "case", "quantity", "theory/exp.",
+  std::snprintf(line, sizeof line, "%-34s %-44s %12s %10s %12s %9s %9s  %s\n", "case", "quantity", "theory/exp.",
                 "paper", "ours", "error", "tolerance", "result");
   out << line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%-34s %-40s %12.5g %10s %12.5g %8.2f%% %8.2f%%  %s\n", r.case_name.c_str(),
+    std::snprintf(line, sizeof line, "%-34s %-44s %12.5g %10s %12.5g %8.2f%% %8.2f%%  %s\n", r.case_name.c_str(),
                   r.quantity.c_str(), r.theory, std::isfinite(r.paper) ? json_number(r.paper).c_str() : "-", r.ours,
                   100.0 * r.error, 100.0 * r.tolerance, r.pass ? "pass" : "FAIL");
     out << line;

@@ -153,6 +153,17 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
     char quantity[96];
     std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (kPa)", probe.z_m);
     rows.push_back(row(name, quantity, theory, paper_value, ours, tol.pressure));
+    // The same maximum against the second-order standing wave: at this steepness its
+    // double-frequency pressure, which does not decay with depth (Longuet-Higgins 1950), lowers
+    // the crest-phase maximum below the linear amplitude (see standing_wave_wall_pressure_second_order).
+    if (probe.z_m <= d + 1e-12) {
+      const double second_order =
+          standing_wave_wall_pressure_second_order(wave, std::min(0.0, probe.z_m - d), rho0).maximum / 1000.0;
+      std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (2nd order, kPa)", probe.z_m);
+      ValidationRow r = row(name, quantity, second_order, std::nan(""), ours, tol.pressure);
+      r.reference = "second-order theory";
+      rows.push_back(r);
+    }
   }
   add_incident_rows(rows, name, config, run_directory, tol);
   return rows;

@@ -131,6 +131,43 @@ double standing_wave_pressure_amplitude(const LinearWave& wave, double z_from_st
   return rho_g * wave.height * depth_ratio;
 }
 
+StandingWaveSecondOrder standing_wave_second_order(const LinearWave& wave) {
+  const double kd = wave.kd(), w = wave.angular_frequency, a = wave.height;
+  const double sinh_kd = std::sinh(kd), coth_kd = 1.0 / std::tanh(kd);
+  StandingWaveSecondOrder terms;
+  terms.spatial = -(3.0 / 16.0) * a * a * w / std::pow(sinh_kd, 4);
+  terms.uniform = (a * a * w / 16.0) * (coth_kd * coth_kd + 3.0);
+  return terms;
+}
+
+WallPressureSecondOrder standing_wave_wall_pressure_second_order(const LinearWave& wave, double z_from_still_water,
+                                                                 double density) {
+  require_positive(density, "density");
+  if (!std::isfinite(z_from_still_water) || z_from_still_water < -wave.depth || z_from_still_water > 0.0) {
+    throw std::invalid_argument("second-order standing wave pressure: z' must lie in [-d, 0], got " +
+                                std::to_string(z_from_still_water));
+  }
+  const double k = wave.wavenumber, d = wave.depth, w = wave.angular_frequency, g = wave.gravity;
+  const double a = wave.height, zd = d + z_from_still_water;
+  const StandingWaveSecondOrder terms = standing_wave_second_order(wave);
+  WallPressureSecondOrder p;
+  p.first = standing_wave_pressure_amplitude(wave, z_from_still_water, density);
+  // At the wall u = 0 and w1 = -(A g k / w) sinh k(z'+d)/cosh kd sin wt: -rho w1^2 / 2 = -q (1 - cos 2wt) / 2.
+  const double w1 = a * g * k / w * std::sinh(k * zd) / std::cosh(k * d);
+  const double q = 0.5 * density * w1 * w1;
+  // -rho phi2_t = -2 rho w (spatial cosh 2k(z'+d) + uniform) cos 2wt.
+  p.mean = -0.5 * q;
+  p.second = 0.5 * q - 2.0 * density * w * (terms.spatial * std::cosh(2.0 * k * zd) + terms.uniform);
+  // Largest value of first cos t + second cos 2t (+ mean): at t = 0, t = pi, or cos t = -first / (4 second).
+  double best = std::max(p.first + p.second, -p.first + p.second);
+  if (p.second < 0.0) {
+    const double c = -p.first / (4.0 * p.second);
+    if (c >= -1.0 && c <= 1.0) best = std::max(best, p.first * c + p.second * (2.0 * c * c - 1.0));
+  }
+  p.maximum = best + p.mean;
+  return p;
+}
+
 double miche_breaking_height(double period, double depth, double gravity) {
   const double k = wavenumber(period, depth, gravity);
   return 0.142 * (2.0 * pi / k) * std::tanh(k * depth);

@@ -81,6 +81,38 @@ double standing_wave_node_distance(const LinearWave& wave, int index);
 double standing_wave_pressure_amplitude(const LinearWave& wave, double z_from_still_water,
                                         double density = 1000.0);
 
+// ---- Second-order standing wave at a fully reflecting wall (Penney & Price 1952) -----------------
+// Stokes expansion of the standing wave eta1 = A cos(kx) cos(wt), A = H (wall at x = 0), to second
+// order in A. Velocity potential:
+//   phi1 = -(A g / w) cosh k(z'+d) / cosh kd  cos kx sin wt
+//   phi2 = spatial cosh 2k(z'+d) cos 2kx sin 2wt + uniform sin 2wt
+// where spatial = -(3/16) A^2 w / sinh^4 kd and uniform = (A^2 w / 16)(coth^2 kd + 3), both from the
+// second-order combined free-surface condition. The depth-uniform part is the pressure that
+// Longuet-Higgins (1950) found does not decay with depth: -2 rho a^2 w^2 cos 2wt in deep water,
+// a = A/2 the amplitude of each of the two opposing waves.
+struct StandingWaveSecondOrder {
+  double spatial = 0.0;  // m^2/s, coefficient of cosh 2k(z'+d) cos 2kx sin 2wt in phi2
+  double uniform = 0.0;  // m^2/s, coefficient of sin 2wt in phi2
+};
+StandingWaveSecondOrder standing_wave_second_order(const LinearWave& wave);
+
+// Wave pressure p - rho g (-z') on the wall face (x = 0) at z' <= 0, to second order:
+//   p(t) = first cos wt + mean + second cos 2wt
+// first = rho g H cosh k(d+z')/cosh kd (the linear amplitude above); mean and second from
+// -rho (phi2_t + |grad phi1|^2 / 2). `maximum` is the largest value over a period. With T = 1 s,
+// H = 0.1 m, d = 0.4 m the maxima are 0.820, 0.325 and 0.274 kPa at z' = 0, -0.2 and -0.4 m
+// against the linear 0.981, 0.475 and 0.341 kPa: at this steepness (kA = 0.43) the
+// double-frequency term (-0.18 to -0.20 kPa) lowers the crest-phase maximum at depth by a third.
+// Throws std::invalid_argument for z' < -d or z' > 0.
+struct WallPressureSecondOrder {
+  double first = 0.0;   // Pa
+  double mean = 0.0;    // Pa
+  double second = 0.0;  // Pa (signed: negative lowers the pressure at the crest phase)
+  double maximum = 0.0;  // Pa
+};
+WallPressureSecondOrder standing_wave_wall_pressure_second_order(const LinearWave& wave, double z_from_still_water,
+                                                                 double density = 1000.0);
+
 // ---- Breaking limit ----------------------------------------------------------------------------
 // Miche (1944): H_max = 0.142 L tanh(kd) (-> 0.142 L0 in deep water, -> 0.89 d in shallow water).
 double miche_breaking_height(double period, double depth, double gravity = 9.81);

@@ -4,6 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore
@@ -37,6 +38,8 @@ add_library(flumelab_render STATIC
   field_snapshot.cpp
   frame_layout.cpp
   scene_parts.cpp
+  disc_image.cpp
+  background_png_writer.cpp
   pressure_frame.cpp
   velocity_frame.cpp
   field_renderer.cpp
@@ -49,7 +52,7 @@ target_include_directories(flumelab_render PUBLIC ${CMAKE_SOURCE_DIR})
 # to OSMesa. OffscreenContext checks this at run time.
 target_link_libraries(flumelab_render
   PUBLIC PkgConfig::OSMESA flumelab_engine ${FLUMELAB_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
-  PRIVATE PNG::PNG)
+  PRIVATE PNG::PNG Threads::Threads)
 # The glXGetProcAddressARB shim (osmesa_context.cpp) must be in the executable's dynamic symbol
 # table so that libGLEW binds to it instead of libGLX's: force it into the link and export just
 # that one symbol from whatever executable links this library (no ENABLE_EXPORTS needed).

@@ -77,38 +77,47 @@ std::array<double, 2> resolve_range(const ColourRange& requested, std::optional<
 
 }  // namespace
 
+// Every style has its own panels, and all their renderers stay in the window: a style's frame
+// only switches the others' drawing off. Removing a renderer from a VTK window releases its
+// graphics resources, and a panel moved between layouts rebuilds its scalar bar and text
+// textures, so with one shared set of panels each picture re-created them all (render/README.md
+// has the measurements).
 struct FieldRenderer::Pipeline {
   FrameOptions options;
   Colormap colormap;
   OffscreenContext context;  // before the VTK scene, so that it is destroyed after it
   vtkSmartPointer<vtkRenderer> title_renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkTextActor> title_text = make_text(20, true);
-  PressurePanel pressure_panel;
-  VelocityPanel velocity_panel;
+  PressurePanel pressure_alone;    // FrameStyle::pressure
+  VelocityPanel velocity_alone;    // FrameStyle::velocity
+  PressurePanel pressure_beside;   // FrameStyle::side_by_side, left
+  VelocityPanel velocity_beside;   // FrameStyle::side_by_side, right
   std::optional<FramingWindow> frozen_framing;
   std::optional<std::array<double, 2>> frozen_pressure_range;
   std::optional<std::array<double, 2>> frozen_speed_range;
-  std::optional<FrameStyle> attached_style;
   FrameLayout layout;
   std::array<double, 2> pressure_range = {0.0, 1.0};
   std::array<double, 2> speed_range = {0.0, 1.0};
+  const VelocityPanel* last_velocity = &velocity_alone;
 
   explicit Pipeline(const FrameOptions& frame_options)
       : options(frame_options), colormap(frame_options.colormap), context(frame_options.width, frame_options.height) {
     title_renderer->SetBackground(1.0, 1.0, 1.0);
     title_renderer->AddActor2D(title_text);
+    vtkRenderWindow* window = context.window();
+    window->AddRenderer(title_renderer);
+    for (vtkRenderer* renderer : {pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
+                                  velocity_beside.renderer()}) {
+      renderer->DrawOff();
+      window->AddRenderer(renderer);
+    }
   }
 
-  void attach(FrameStyle style) {
-    if (attached_style == style) return;
-    vtkRenderWindow* window = context.window();
-    window->RemoveRenderer(title_renderer);
-    window->RemoveRenderer(pressure_panel.renderer());
-    window->RemoveRenderer(velocity_panel.renderer());
-    window->AddRenderer(title_renderer);
-    if (style != FrameStyle::velocity) window->AddRenderer(pressure_panel.renderer());
-    if (style != FrameStyle::pressure) window->AddRenderer(velocity_panel.renderer());
-    attached_style = style;
+  void show(FrameStyle style) {
+    pressure_alone.renderer()->SetDraw(style == FrameStyle::pressure);
+    velocity_alone.renderer()->SetDraw(style == FrameStyle::velocity);
+    pressure_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
+    velocity_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
   }
 
   FramingWindow framing(const FieldView& view) {
@@ -155,13 +164,13 @@ FieldRenderer::FieldRenderer(const FrameOptions& options) : pipeline_(std::make_
 
 FieldRenderer::~FieldRenderer() = default;
 
-RgbImage FieldRenderer::render(const FieldView& view, FrameStyle style) {
+RgbaBuffer FieldRenderer::render_in_place(const FieldView& view, FrameStyle style) {
   view.check();
   Pipeline& p = *pipeline_;
   const bool both = style == FrameStyle::side_by_side;
   p.layout = make_frame_layout(p.options.width, p.options.height, both ? 2 : 1, p.framing(view));
   p.update_ranges(view);
-  p.attach(style);
+  p.show(style);
   p.place_title(view);
 
   PanelFrame frame;
@@ -176,28 +185,42 @@ RgbImage FieldRenderer::render(const FieldView& view, FrameStyle style) {
     frame.minimum = p.pressure_range[0];
     frame.maximum = p.pressure_range[1];
     frame.heading = both ? "(a) pressure" : "";
-    p.pressure_panel.update(frame);
+    (both ? p.pressure_beside : p.pressure_alone).update(frame);
   }
   if (style != FrameStyle::pressure) {
     frame.layout = &p.layout.panels[panel++];
     frame.minimum = p.speed_range[0];
     frame.maximum = p.speed_range[1];
     frame.heading = both ? "(b) velocity" : "";
-    p.velocity_panel.update(frame);
+    VelocityPanel& velocity = both ? p.velocity_beside : p.velocity_alone;
+    velocity.update(frame);
+    p.last_velocity = &velocity;
   }
   p.context.render();
-  return p.context.capture();
+  const RgbaBuffer picture = p.context.frame();
+  // The particles go under what VTK drew (see DiscImage).
+  const std::array<const DiscImage*, 2> particles = {
+      style == FrameStyle::velocity ? nullptr : (both ? p.pressure_beside : p.pressure_alone).particle_image(),
+      style == FrameStyle::pressure ? nullptr : (both ? p.velocity_beside : p.velocity_alone).particle_image()};
+  for (const DiscImage* image : particles) {
+    if (image) image->lay_under(p.context.writable_pixels(), picture.width, picture.height);
+  }
+  return picture;
+}
+
+RgbImage FieldRenderer::render(const FieldView& view, FrameStyle style) {
+  return to_rgb_image(render_in_place(view, style));
 }
 
 void FieldRenderer::write_png(const FieldView& view, FrameStyle style, const std::string& path) {
-  flumelab::write_png(render(view, style), path);
+  flumelab::write_png(render_in_place(view, style), path);  // straight from the context's buffer
 }
 
 const FrameOptions& FieldRenderer::options() const { return pipeline_->options; }
 const FrameLayout& FieldRenderer::layout() const { return pipeline_->layout; }
 std::array<double, 2> FieldRenderer::pressure_range() const { return pipeline_->pressure_range; }
 std::array<double, 2> FieldRenderer::speed_range() const { return pipeline_->speed_range; }
-double FieldRenderer::reference_speed() const { return pipeline_->velocity_panel.reference_speed(); }
+double FieldRenderer::reference_speed() const { return pipeline_->last_velocity->reference_speed(); }
 
 void write_field_png(const FieldView& view, FrameStyle style, const std::string& path, const FrameOptions& options) {
   FieldRenderer renderer(options);

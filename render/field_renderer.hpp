@@ -62,6 +62,9 @@ class FieldRenderer {
 
   RgbImage render(const FieldView& view, FrameStyle style);
   void write_png(const FieldView& view, FrameStyle style, const std::string& path);
+  // Renders and returns the picture where OSMesa drew it (bottom-up RGBA, no copy); valid until
+  // the renderer draws again. For writers that take the pixels elsewhere (BackgroundPngWriter).
+  RgbaBuffer render_in_place(const FieldView& view, FrameStyle style);
 
   const FrameOptions& options() const;
   // Geometry of the last frame (panels left to right: pressure, then velocity).

@@ -12,6 +12,8 @@
 #include <dlfcn.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLState.h>
 #include <vtkObjectFactory.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
@@ -113,7 +115,8 @@ vtkStandardNewMacro(OsmesaRenderWindow);
 
 struct OffscreenContext::State {
   OSMesaContext context = nullptr;
-  std::vector<unsigned char> buffer;
+  std::vector<unsigned char> buffer;   // OSMesa's default framebuffer (VTK does not blit to it)
+  std::vector<unsigned char> picture;  // the last frame, read from VTK's display framebuffer
   vtkSmartPointer<OsmesaRenderWindow> window;
   int width = 0;
   int height = 0;
@@ -159,6 +162,7 @@ OffscreenContext::OffscreenContext(int width, int height) : state_(std::make_uni
   state_->width = width;
   state_->height = height;
   state_->buffer.assign(4 * static_cast<std::size_t>(width) * height, 0);
+  state_->picture.assign(4 * static_cast<std::size_t>(width) * height, 0);
   if (!OSMesaMakeCurrent(state_->context, state_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
     OSMesaDestroyContext(state_->context);
     throw std::runtime_error("OffscreenContext: OSMesaMakeCurrent failed");
@@ -179,6 +183,7 @@ OffscreenContext::OffscreenContext(int width, int height) : state_(std::make_uni
   window->SetMapped(1);
   window->SetMultiSamples(0);  // llvmpipe: 4x MSAA doubles the frame time and washes out thin arrows
   window->SetSize(width, height);
+  window->SetFrameBlitModeToNoBlit();  // frame() reads VTK's display framebuffer itself
   window->InitializeFromCurrentContext();
 }
 
@@ -203,6 +208,7 @@ void OffscreenContext::resize(int width, int height) {
   state_->width = width;
   state_->height = height;
   state_->buffer.assign(4 * static_cast<std::size_t>(width) * height, 0);
+  state_->picture.assign(4 * static_cast<std::size_t>(width) * height, 0);
   state_->window->attach(state_->context, state_->buffer.data(), width, height);
   state_->window->MakeCurrent();
   state_->window->SetSize(width, height);
@@ -213,7 +219,29 @@ void OffscreenContext::render() {
   state_->window->Render();
 }
 
-RgbImage OffscreenContext::capture() const {
+// VTK renders into its own framebuffer object and, at the end of each frame, resolves it into its
+// display framebuffer. The window is set not to blit that on to the default framebuffer (a
+// full-picture textured draw in llvmpipe); the picture is read from the display framebuffer
+// straight into a buffer kept for the whole run (glReadPixels into a fresh array each frame, as
+// vtkRenderWindow::GetPixelData does, took about 16 ms of a 1280 x 720 frame, mostly page faults).
+RgbaBuffer OffscreenContext::frame() const {
+  OsmesaRenderWindow* window = state_->window;
+  window->MakeCurrent();
+  vtkOpenGLState* gl = window->GetState();
+  gl->PushReadFramebufferBinding();
+  window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
+  window->GetDisplayFramebuffer()->ActivateReadBuffer(0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, state_->width, state_->height, GL_RGBA, GL_UNSIGNED_BYTE, state_->picture.data());
+  gl->PopReadFramebufferBinding();
+  return {state_->picture.data(), state_->width, state_->height};
+}
+
+std::uint8_t* OffscreenContext::writable_pixels() { return state_->picture.data(); }
+
+RgbImage OffscreenContext::capture() const { return to_rgb_image(frame()); }
+
+RgbImage OffscreenContext::read_back_through_vtk() const {
   OsmesaRenderWindow* window = state_->window;
   window->MakeCurrent();
   vtkNew<vtkUnsignedCharArray> data;

@@ -3,6 +3,7 @@
 
 #include "render/rgb_image.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -35,8 +36,16 @@ class OffscreenContext {
   // Makes the context current and renders every renderer of window().
   void render();
 
-  // Reads back the last rendered frame.
+  // The last rendered frame (rows bottom-up, RGBA), read from VTK's display framebuffer into a
+  // buffer the context keeps; valid until the next frame(), render() or resize().
+  RgbaBuffer frame() const;
+  // The same buffer for writing (compositing into a finished frame, after frame()).
+  std::uint8_t* writable_pixels();
+  // The last rendered frame as an RGB picture (a copy of frame()).
   RgbImage capture() const;
+  // The last rendered frame read back through VTK's own vtkRenderWindow::GetPixelData; slower
+  // than capture(), kept to check that frame() holds what VTK shows.
+  RgbImage read_back_through_vtk() const;
 
   // "llvmpipe (LLVM ...), OpenGL 4.5 (Core Profile) Mesa ..." for logs.
   std::string renderer_description() const;

@@ -3,6 +3,7 @@
 
 #include "render/field_renderer.hpp"
 
+#include <vtkCullerCollection.h>
 #include <vtkFloatArray.h>
 #include <vtkImageMapper3D.h>
 #include <vtkImageProperty.h>
@@ -22,6 +23,7 @@ namespace flumelab {
 
 namespace {
 constexpr RgbColour wall_grey = {0.55, 0.55, 0.55};
+constexpr RgbColour background = {1.0, 1.0, 1.0};
 }
 
 PressurePanel::PressurePanel()
@@ -32,7 +34,8 @@ PressurePanel::PressurePanel()
       heading_text_(make_text(14, true)),
       smooth_image_(vtkSmartPointer<vtkImageData>::New()),
       smooth_actor_(vtkSmartPointer<vtkImageActor>::New()) {
-  renderer_->SetBackground(1.0, 1.0, 1.0);
+  renderer_->SetBackground(background.red, background.green, background.blue);
+  renderer_->GetCullers()->RemoveAllItems();  // everything is in view; culling only measured bounds
   fluid_.actor()->SetPosition(0.0, 0.0, layer_depth::particles);
   walls_.actor()->SetPosition(0.0, 0.0, layer_depth::walls);
   walls_.set_uniform_colour(wall_grey);
@@ -53,20 +56,35 @@ void PressurePanel::update(const PanelFrame& frame) {
   const FieldView& view = *frame.view;
   const PanelLayout& layout = *frame.layout;
   const FrameOptions& options = *frame.options;
-  frame.colormap->fill_lookup_table(table_, frame.minimum, frame.maximum);
+  // A refilled table would make VTK rebuild the scalar bar (labels, texture) for every frame.
+  if (table_range_ != std::array<double, 2>{frame.minimum, frame.maximum}) {
+    frame.colormap->fill_lookup_table(table_, frame.minimum, frame.maximum);
+    table_range_ = {frame.minimum, frame.maximum};
+  }
 
   const double spacing = effective_spacing(view);
   const double radius = std::max(0.5 * options.particle_size * spacing, 0.75 / layout.pixels_per_metre);
-  fill_particle_layers(view, layout.window, 2.0 * spacing, fluid_, walls_, true,
-                       [&view](std::size_t i) { return view.pressure ? view.pressure[i] / 1000.0 : 0.0; });
-  fluid_.set_radius(radius);
-  walls_.set_radius(radius);
-  fluid_.set_colour_map(table_, frame.minimum, frame.maximum);
-
+  const auto pressure_kpa = [&view](std::size_t i) { return view.pressure ? view.pressure[i] / 1000.0 : 0.0; };
   if (options.smooth_pressure) {
+    // The interpolated field replaces the fluid; the walls stay discs drawn by VTK over it.
+    fill_particle_layers(view, layout.window, 2.0 * spacing, fluid_, walls_, true, pressure_kpa);
+    walls_.set_radius(radius);
+    fluid_.actor()->VisibilityOff();
+    painted_ = false;
     update_smooth_field(frame, spacing);
-    fluid_.actor()->VisibilityOff();  // the interpolated field replaces the fluid discs
   } else {
+    discs_.begin(layout, DiscImage::to_bytes(background));
+    const DiscImage::Colour wall = DiscImage::to_bytes(wall_grey);
+    paint_particles(
+        view, layout, radius, discs_,
+        [&](std::size_t i) {
+          const unsigned char* colour = table_->MapValue(pressure_kpa(i));
+          return DiscImage::Colour{colour[0], colour[1], colour[2]};
+        },
+        wall);
+    painted_ = true;
+    fluid_.actor()->VisibilityOff();
+    walls_.actor()->VisibilityOff();
     smooth_actor_->VisibilityOff();
   }
 

@@ -9,6 +9,9 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <limits>
+
 namespace flumelab {
 
 class PressurePanel {
@@ -17,13 +20,19 @@ class PressurePanel {
   vtkRenderer* renderer() const { return renderer_; }
   // Rebuilds the scene for one frame (frame.minimum/maximum: colour range in kPa).
   void update(const PanelFrame& frame);
+  // The fluid and walls of the last frame, to lay under the rendered picture (none with the
+  // smooth field, where VTK draws the walls).
+  const DiscImage* particle_image() const { return painted_ ? &discs_ : nullptr; }
 
  private:
   void update_smooth_field(const PanelFrame& frame, double spacing);
 
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkLookupTable> table_;
-  DiscLayer fluid_;
+  std::array<double, 2> table_range_ = {std::numeric_limits<double>::quiet_NaN(), 0.0};  // range it was filled for
+  DiscImage discs_;  // fluid and walls, painted on the CPU
+  bool painted_ = false;
+  DiscLayer fluid_;  // fluid and walls as VTK splats: only the walls, over the smooth field
   DiscLayer walls_;
   LevelLine still_water_;
   vtkSmartPointer<vtkScalarBarActor> bar_;

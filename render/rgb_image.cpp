@@ -40,11 +40,17 @@ int colour_distance(const RgbPixel& a, const RgbPixel& b) {
   return std::max({std::abs(a.red - b.red), std::abs(a.green - b.green), std::abs(a.blue - b.blue)});
 }
 
-// Written with libpng directly: one "sub" row filter and zlib's fastest level. The frames are
-// large flat areas, so this is nearly as small as libpng's adaptive filters at its default level
-// and several times faster (measured in the README), which matters at one picture per output.
-void write_png(const RgbImage& image, const std::string& path) {
-  if (image.empty()) throw std::runtime_error("write_png: empty image for " + path);
+namespace {
+
+// Written with libpng directly: no row filter and zlib's fastest level. The frames are large
+// flat areas (long runs of one colour, which deflate finds without a filter), so this is nearly
+// as small as libpng's adaptive filters at its default level and several times faster (measured
+// in the README), which matters at three pictures per output. Measured on bench-flume frames:
+// the "sub" filter took as long and gave 14 % larger files; zlib's run-length strategy was slower
+// and 40 % larger; libdeflate (levels 1-6) was 15-60 % slower than zlib level 1.
+// row(k) gives the k-th row from the top; with_filler: 4 bytes per pixel, the fourth dropped.
+template <class Row>
+void write_png_rows(int width, int height, bool with_filler, Row row, const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file) throw std::runtime_error("write_png: could not open " + path + " for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -55,17 +61,51 @@ void write_png(const RgbImage& image, const std::string& path) {
     throw std::runtime_error("write_png: could not write " + path);
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_level(png, 1);
   png_write_info(png, info);
-  const std::size_t row_bytes = 3 * static_cast<std::size_t>(image.width);
-  for (int row = 0; row < image.height; ++row)
-    png_write_row(png, const_cast<png_bytep>(image.pixels.data() + row_bytes * row));
+  if (with_filler) png_set_filler(png, 0, PNG_FILLER_AFTER);  // on writing: strips the fourth byte
+  for (int k = 0; k < height; ++k) png_write_row(png, const_cast<png_bytep>(row(k)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fclose(file) != 0) throw std::runtime_error("write_png: could not write " + path);
+}
+
+}  // namespace
+
+void write_png(const RgbImage& image, const std::string& path) {
+  if (image.empty()) throw std::runtime_error("write_png: empty image for " + path);
+  const std::size_t row_bytes = 3 * static_cast<std::size_t>(image.width);
+  write_png_rows(image.width, image.height, false,
+                 [&](int k) { return image.pixels.data() + row_bytes * static_cast<std::size_t>(k); }, path);
+}
+
+void write_png(const RgbaBuffer& buffer, const std::string& path) {
+  if (buffer.empty()) throw std::runtime_error("write_png: empty image for " + path);
+  const std::size_t row_bytes = 4 * static_cast<std::size_t>(buffer.width);
+  write_png_rows(buffer.width, buffer.height, true,
+                 [&](int k) { return buffer.pixels + row_bytes * static_cast<std::size_t>(buffer.height - 1 - k); },
+                 path);
+}
+
+RgbImage to_rgb_image(const RgbaBuffer& buffer) {
+  RgbImage image;
+  if (buffer.empty()) return image;
+  image.width = buffer.width;
+  image.height = buffer.height;
+  image.pixels.resize(3 * static_cast<std::size_t>(buffer.width) * buffer.height);
+  std::uint8_t* target = image.pixels.data();
+  for (int row = 0; row < buffer.height; ++row) {
+    const std::uint8_t* source = buffer.pixels + 4 * static_cast<std::size_t>(buffer.width) * (buffer.height - 1 - row);
+    for (int column = 0; column < buffer.width; ++column, source += 4, target += 3) {
+      target[0] = source[0];
+      target[1] = source[1];
+      target[2] = source[2];
+    }
+  }
+  return image;
 }
 
 RgbImage read_png(const std::string& path) {

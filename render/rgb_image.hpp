@@ -25,8 +25,23 @@ struct RgbImage {
   std::size_t count_pixels_unlike_corner() const;
 };
 
+// A picture as OpenGL leaves it in memory: row 0 is the bottom row, 4 bytes (R, G, B, A) per
+// pixel. Points into a buffer it does not own.
+struct RgbaBuffer {
+  const std::uint8_t* pixels = nullptr;
+  int width = 0;
+  int height = 0;
+
+  bool empty() const { return pixels == nullptr || width <= 0 || height <= 0; }
+};
+
 // Writes the picture as a PNG file; throws std::runtime_error on failure.
 void write_png(const RgbImage& image, const std::string& path);
+// The same for a bottom-up RGBA buffer (alpha dropped, rows written top first), without a copy.
+void write_png(const RgbaBuffer& buffer, const std::string& path);
+
+// The RGB picture (top row first) of a bottom-up RGBA buffer.
+RgbImage to_rgb_image(const RgbaBuffer& buffer);
 
 // Reads an 8-bit RGB or RGBA PNG file (alpha dropped); throws std::runtime_error on failure.
 RgbImage read_png(const std::string& path);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "render/colormaps.hpp"
+#include "render/disc_image.hpp"
 #include "render/field_snapshot.hpp"
 #include "render/frame_layout.hpp"
 
@@ -109,7 +110,31 @@ void place_heading(vtkTextActor* time_text, vtkTextActor* heading_text, const Pa
 // Label format with enough decimals for the range of a scalar bar ("%.1f", "%.2f", ...).
 std::string label_format(double minimum, double maximum);
 
+// Paints the particles of a view that touch the panel's window onto `image` (already begun): the
+// fluid first, in fluid_colour(i), then the boundary particles in `wall`, so that walls cover
+// the fluid as their layer depths order them.
+template <class FluidColour>
+void paint_particles(const FieldView& view, const PanelLayout& layout, double radius, DiscImage& image,
+                     FluidColour fluid_colour, const DiscImage::Colour& wall);
+
 // ---- template implementation ----
+
+template <class FluidColour>
+void paint_particles(const FieldView& view, const PanelLayout& layout, double radius, DiscImage& image,
+                     FluidColour fluid_colour, const DiscImage::Colour& wall) {
+  const FramingWindow& window = layout.window;
+  const double x_min = window.x_min - radius, x_max = window.x_max + radius;
+  const double z_min = window.z_min - radius, z_max = window.z_max + radius;
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool fluid_pass = pass == 0;
+    for (std::size_t i = 0; i < view.count; ++i) {
+      if ((view.kind_of(i) == particle_kind::fluid) != fluid_pass) continue;
+      const Eigen::Vector2d& r = view.position[i];
+      if (r.x() < x_min || r.x() > x_max || r.y() < z_min || r.y() > z_max) continue;
+      image.paint(r.x(), r.y(), radius, fluid_pass ? fluid_colour(i) : wall);
+    }
+  }
+}
 
 template <class FluidValue>
 std::size_t fill_particle_layers(const FieldView& view, const FramingWindow& window, double margin,

@@ -4,6 +4,7 @@
 #include "render/field_renderer.hpp"
 
 #include <vtkCellArray.h>
+#include <vtkCullerCollection.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -21,6 +22,7 @@ namespace flumelab {
 namespace {
 constexpr RgbColour wall_grey = {0.55, 0.55, 0.55};
 constexpr RgbColour water_tint = {0.84, 0.89, 0.96};
+constexpr RgbColour background = {1.0, 1.0, 1.0};
 constexpr double arrow_pixels = 32.0;   // default sample spacing
 constexpr double arrow_fill = 1.0;      // arrow at the top of the range: this fraction of the spacing
 
@@ -75,11 +77,8 @@ VelocityPanel::VelocityPanel()
       bar_(make_scalar_bar()),
       time_text_(make_text(14)),
       heading_text_(make_text(14, true)) {
-  renderer_->SetBackground(1.0, 1.0, 1.0);
-  fluid_.set_uniform_colour(water_tint);
-  walls_.set_uniform_colour(wall_grey);
-  fluid_.actor()->SetPosition(0.0, 0.0, layer_depth::particles);
-  walls_.actor()->SetPosition(0.0, 0.0, layer_depth::walls);
+  renderer_->SetBackground(background.red, background.green, background.blue);
+  renderer_->GetCullers()->RemoveAllItems();  // everything is in view; culling only measured bounds
 
   reset_polygons(arrows_);
   arrow_actor_ = make_flat_actor(arrows_);
@@ -92,8 +91,6 @@ VelocityPanel::VelocityPanel()
   reference_actor_->GetMapper()->ScalarVisibilityOff();
   reference_actor_->GetProperty()->SetColor(0.0, 0.0, 0.0);
 
-  renderer_->AddActor(fluid_.actor());
-  renderer_->AddActor(walls_.actor());
   renderer_->AddActor(still_water_.actor());
   renderer_->AddActor(arrow_actor_);
   renderer_->AddActor(reference_actor_);
@@ -107,13 +104,18 @@ void VelocityPanel::update(const PanelFrame& frame) {
   const FieldView& view = *frame.view;
   const PanelLayout& layout = *frame.layout;
   const FrameOptions& options = *frame.options;
-  frame.colormap->fill_lookup_table(table_, frame.minimum, frame.maximum);
+  // A refilled table would make VTK rebuild the scalar bar (labels, texture) for every frame.
+  if (table_range_ != std::array<double, 2>{frame.minimum, frame.maximum}) {
+    frame.colormap->fill_lookup_table(table_, frame.minimum, frame.maximum);
+    table_range_ = {frame.minimum, frame.maximum};
+  }
 
   const double spacing = effective_spacing(view);
   const double radius = std::max(0.5 * options.particle_size * spacing, 0.75 / layout.pixels_per_metre);
-  fill_particle_layers(view, layout.window, 2.0 * spacing, fluid_, walls_, false, [](std::size_t) { return 0.0; });
-  fluid_.set_radius(radius);
-  walls_.set_radius(radius);
+  discs_.begin(layout, DiscImage::to_bytes(background));
+  const DiscImage::Colour water = DiscImage::to_bytes(water_tint);
+  paint_particles(view, layout, radius, discs_, [&water](std::size_t) { return water; },
+                  DiscImage::to_bytes(wall_grey));
 
   const double sample_spacing =
       options.arrow_spacing > 0.0 ? options.arrow_spacing : arrow_pixels / layout.pixels_per_metre;

@@ -8,6 +8,9 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <limits>
+
 namespace flumelab {
 
 class VelocityPanel {
@@ -17,6 +20,8 @@ class VelocityPanel {
   // Rebuilds the scene for one frame (frame.minimum/maximum: speed range in m/s).
   void update(const PanelFrame& frame);
   double reference_speed() const { return reference_speed_; }
+  // The fluid and walls of the last frame, to lay under the rendered picture.
+  const DiscImage* particle_image() const { return &discs_; }
   std::size_t arrow_count() const { return arrow_count_; }
 
  private:
@@ -25,8 +30,8 @@ class VelocityPanel {
 
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkLookupTable> table_;
-  DiscLayer fluid_;
-  DiscLayer walls_;
+  std::array<double, 2> table_range_ = {std::numeric_limits<double>::quiet_NaN(), 0.0};  // range it was filled for
+  DiscImage discs_;  // fluid (water tint) and walls, painted on the CPU
   LevelLine still_water_;
   vtkSmartPointer<vtkPolyData> arrows_;  // all sample arrows, speed as point scalars
   vtkSmartPointer<vtkActor> arrow_actor_;

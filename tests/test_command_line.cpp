@@ -4,6 +4,8 @@
 #include "app/validation_cases.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -22,12 +24,18 @@ struct Result {
 };
 
 Result run(const std::string& arguments) {
-  const fs::path log = fs::temp_directory_path() / "flumelab_cli_test.log";
+  // One log per call and process: ctest runs these test cases in parallel, and a shared log let
+  // one case read another's output.
+  static int calls = 0;
+  const fs::path log = fs::temp_directory_path() /
+                       ("flumelab_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".log");
   const std::string command = std::string(FLUMELAB_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
+  in.close();
+  fs::remove(log);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 

@@ -221,6 +221,75 @@ TEST_CASE("standing-wave pressure reproduces the paper's theory values", "[wave-
         Approx(rho_g * 0.1 * std::exp(-0.5 * deep.wavenumber)).epsilon(1e-12));
 }
 
+TEST_CASE("second-order standing wave satisfies the free-surface condition and has its limits", "[wave-theory]") {
+  // The second-order potential must satisfy phi2_tt + g phi2_z = -d/dt |grad phi1|^2
+  // - eta1 d/dz (phi1_tt + g phi1_z) at z' = 0, pointwise in x and t. The right-hand side is taken
+  // here by finite differences of an independently written phi1, so the coefficients' algebra is
+  // checked, not restated.
+  for (double period : {0.8, 1.0, 1.4}) {
+    const LinearWave wave = make_linear_wave(period, 0.1, 0.4, gravity);
+    const double k = wave.wavenumber, w = wave.angular_frequency, d = wave.depth, a = wave.height;
+    const auto phi1 = [&](double x, double z, double t) {
+      return -(a * gravity / w) * std::cosh(k * (z + d)) / std::cosh(k * d) * std::cos(k * x) * std::sin(w * t);
+    };
+    const StandingWaveSecondOrder terms = standing_wave_second_order(wave);
+    const auto phi2 = [&](double x, double z, double t) {
+      return terms.spatial * std::cosh(2.0 * k * (z + d)) * std::cos(2.0 * k * x) * std::sin(2.0 * w * t) +
+             terms.uniform * std::sin(2.0 * w * t);
+    };
+    const double e = 1e-4;  // finite-difference step (m, s)
+    const auto dx = [&](auto f, double x, double z, double t) { return (f(x + e, z, t) - f(x - e, z, t)) / (2 * e); };
+    const auto dz = [&](auto f, double x, double z, double t) { return (f(x, z + e, t) - f(x, z - e, t)) / (2 * e); };
+    const auto dt = [&](auto f, double x, double z, double t) { return (f(x, z, t + e) - f(x, z, t - e)) / (2 * e); };
+    const auto dtt = [&](auto f, double x, double z, double t) {
+      return (f(x, z, t + e) - 2 * f(x, z, t) + f(x, z, t - e)) / (e * e);
+    };
+    const auto grad_squared = [&](double x, double z, double t) {
+      return std::pow(dx(phi1, x, z, t), 2) + std::pow(dz(phi1, x, z, t), 2);
+    };
+    const auto surface_operator = [&](double x, double z, double t) {  // phi1_tt + g phi1_z
+      return dtt(phi1, x, z, t) + gravity * dz(phi1, x, z, t);
+    };
+    double largest = 0.0, scale = 0.0;
+    for (double x : {0.0, 0.07, 0.31, 0.55}) {
+      for (double t : {0.03, 0.21, 0.47, 0.66}) {
+        const double eta1 = -dt(phi1, x, 0.0, t) / gravity;
+        const double right = -dt(grad_squared, x, 0.0, t) - eta1 * dz(surface_operator, x, 0.0, t);
+        const double left = dtt(phi2, x, 0.0, t) + gravity * dz(phi2, x, 0.0, t);
+        largest = std::max(largest, std::abs(left - right));
+        scale = std::max(scale, std::abs(right));
+      }
+    }
+    std::printf("second-order standing wave, T = %.1f s: free-surface condition residual %.2e of %.3f m^2/s^3\n",
+                period, largest, scale);
+    CHECK(largest < 1e-4 * scale);
+  }
+
+  // Deep water: the double-frequency pressure does not decay with depth and is -2 rho a^2 w^2,
+  // a = H/2 (Longuet-Higgins 1950); the first-order pressure has died out two wavelengths down.
+  const LinearWave deep = make_linear_wave(1.0, 0.02, 50.0, gravity);
+  const WallPressureSecondOrder below = standing_wave_wall_pressure_second_order(deep, -2.0 * deep.length);
+  const double a = 0.5 * deep.height, w = deep.angular_frequency;
+  CHECK(below.second == Approx(-2.0 * 1000.0 * a * a * w * w).epsilon(1e-3));
+  CHECK(std::abs(below.first) < 1e-3 * std::abs(below.second));
+  // Small waves: the maximum is the linear amplitude.
+  const LinearWave small = make_linear_wave(1.0, 0.001, 0.4, gravity);
+  for (double z : {0.0, -0.2, -0.4}) {
+    const WallPressureSecondOrder p = standing_wave_wall_pressure_second_order(small, z);
+    CHECK(p.maximum == Approx(p.first).epsilon(0.01));
+  }
+  // The paper's wall-pressure case: the maxima the validation table prints as second-order theory.
+  const LinearWave paper = make_linear_wave(1.0, 0.1, 0.4, gravity);
+  const double z0 = standing_wave_wall_pressure_second_order(paper, 0.0).maximum;
+  const double z2 = standing_wave_wall_pressure_second_order(paper, -0.2).maximum;
+  const double z4 = standing_wave_wall_pressure_second_order(paper, -0.4).maximum;
+  std::printf("second-order wall pressure maxima (T = 1 s, H = 0.1 m, d = 0.4 m): %.3f / %.3f / %.3f kPa "
+              "(linear 0.981 / 0.475 / 0.341)\n", z0 / 1000, z2 / 1000, z4 / 1000);
+  CHECK(z2 < standing_wave_pressure_amplitude(paper, -0.2));
+  CHECK_THROWS_AS(standing_wave_wall_pressure_second_order(paper, 0.01), std::invalid_argument);
+  CHECK_THROWS_AS(standing_wave_wall_pressure_second_order(paper, -0.41), std::invalid_argument);
+}
+
 TEST_CASE("Miche breaking limit", "[wave-theory]") {
   const LinearWave wave = make_linear_wave(1.0, 0.1, 0.4, gravity);
   const double limit = miche_breaking_height(1.0, 0.4, gravity);

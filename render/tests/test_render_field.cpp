@@ -250,6 +250,20 @@ TEST_CASE("frame time for 40 000 particles at 1280x720", "[render][timing]") {
                 tank.size(), name, first_ms, frame_ms);
     CHECK(frame_ms > 0.0);
   }
+  {
+    // PNG encoding of a real frame, alone (in a run it happens on BackgroundPngWriter's thread).
+    FieldRenderer renderer(hydrostatic_options());
+    const RgbImage frame = renderer.render(tank.view(), FrameStyle::side_by_side);
+    const std::string path = output_path("timing_panel.png");
+    const auto start = std::chrono::steady_clock::now();
+    const int files = 10;
+    for (int k = 0; k < files; ++k) write_png(frame, path);
+    const double png_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / files;
+    std::printf("[render timing] PNG of a 1280x720 panel frame: %.1f ms, %.0f KB\n", png_ms,
+                std::filesystem::file_size(path) / 1024.0);
+    CHECK(read_png(path).pixels == frame.pixels);
+  }
   FrameOptions smooth = hydrostatic_options();
   smooth.smooth_pressure = true;
   FieldRenderer renderer(smooth);

@@ -62,6 +62,34 @@ TEST_CASE("an OSMesa context renders with DISPLAY unset and VTK reports nothing"
   CHECK(output.text().empty());  // in particular no "GLEW could not be initialized"
 }
 
+TEST_CASE("frame() holds the picture VTK reads back (two viewports, after a resize)", "[render][osmesa]") {
+  // FieldRenderer takes its pictures from OffscreenContext::frame(), which reads VTK's display
+  // framebuffer itself; this checks it against VTK's own read-back.
+  CapturedVtkOutput output;
+  OffscreenContext context(400, 240);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.7, 0.3);
+  renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  vtkNew<vtkRenderer> other;
+  other->SetBackground(0.9, 0.2, 0.4);
+  other->SetViewport(0.5, 0.0, 1.0, 1.0);
+  context.window()->AddRenderer(renderer);
+  context.window()->AddRenderer(other);
+  for (int size : {0, 1}) {
+    if (size == 1) context.resize(333, 177);
+    context.render();
+    const RgbImage from_buffer = context.capture();
+    const RgbImage through_vtk = context.read_back_through_vtk();
+    REQUIRE(from_buffer.width == through_vtk.width);
+    CHECK(from_buffer.pixels == through_vtk.pixels);
+    CHECK(colour_distance(from_buffer.at(0, 0), {26, 179, 77}) <= 1);
+    CHECK(colour_distance(from_buffer.at(from_buffer.width - 1, 0), {230, 51, 102}) <= 1);
+  }
+  context.window()->RemoveRenderer(renderer);
+  context.window()->RemoveRenderer(other);
+  CHECK(output.text().empty());
+}
+
 TEST_CASE("the VTK output capture used above does see VTK messages", "[render][osmesa]") {
   CapturedVtkOutput output;
   const vtkLogger::Verbosity stderr_verbosity = vtkLogger::GetCurrentVerbosityCutoff();
