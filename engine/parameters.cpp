@@ -146,9 +146,10 @@ std::vector<ParameterSpec> make_table() {
       text("wavemaker.absorption", "Active absorption", {"on", "off"},
            "on: the paddle absorbs waves coming back from the structure (AWAS-style velocity correction)",
            [](C& c) -> std::string& { return c.wavemaker.absorption; }),
-      number("wavemaker.absorption_gauge_offset_m", "Absorption gauge offset", "m", 0.0, 1.0,
+      number("wavemaker.absorption_gauge_offset_m", "Absorption gauge offset", "m", 0.0, 0.06,
              "distance in front of the paddle of the gauge that drives the absorption (its reading is moved to "
-             "the paddle by the design wave's travel time; keep it near 2h, the default 0.05 m)",
+             "the paddle by the design wave's travel time; the absorption loop's delay grows with it, and past "
+             "0.06 m it re-reflects more and more; default 0.05 m)",
              [](C& c) -> Real& { return c.wavemaker.absorption_gauge_offset_m; }),
       number("wavemaker.drift_correction_periods", "Drift correction", "periods", 0.5, 100.0,
              "time constant pulling the absorbing paddle back to its mean position",

@@ -59,6 +59,25 @@ Vec PistonWavemaker::velocity(Real t) const { return Vec(target_velocity(t) + co
 
 Vec PistonWavemaker::acceleration(Real t) const { return Vec(target_acceleration(t), 0.0); }
 
+double RunningMean::add(double time, double value, double window) {
+  double integral = 0.0;
+  if (!samples_.empty()) {
+    const Sample& last = samples_.back();
+    integral = last.integral + 0.5 * (last.value + value) * (time - last.time);
+  }
+  samples_.push_back({time, value, integral});
+  const double start = time - window;
+  while (samples_.size() > 2 && samples_[1].time <= start) samples_.pop_front();
+  const Sample& first = samples_.front();
+  if (first.time > start || samples_.size() < 2) return 0.0;  // less than a window so far
+  // The integral at exactly time - window, within the first interval (linear values there).
+  const Sample& next = samples_[1];
+  const double s = next.time > first.time ? (start - first.time) / (next.time - first.time) : 0.0;
+  const double value_at_start = first.value + s * (next.value - first.value);
+  const double integral_at_start = first.integral + 0.5 * (first.value + value_at_start) * (start - first.time);
+  return (integral - integral_at_start) / window;
+}
+
 void PistonWavemaker::advance(Real t) {
   correction_displacement_ += correction_velocity_ * (t - correction_time_);
   correction_time_ = t;
@@ -80,8 +99,17 @@ void PistonWavemaker::advance(Real t) {
     reading = e0 + (e1 - e0) * (then - t0) / (t1 - t0);
   }
   const double reflected = reading - target_elevation(t - 2.0 * travel_time_);
-  const double drift_time = settings_.drift_correction_periods * settings_.wave.period;
-  correction_velocity_ = -absorption_gain_ * reflected - correction_displacement_ / drift_time;
+  // Only the oscillating part is a reflected wave. The mean (the standing wave's set-up at the
+  // gauge, a few mm in the section 2.2 case) would otherwise hold the paddle back by
+  // gain x mean x drift time: 5 cm at dp = 0.02 m, which lowered the water in the flume by
+  // 7-11 mm over the run. The mean is a moving average over exactly one period taken twice (a
+  // triangular window of two periods): it passes no harmonic of the design wave and is smooth.
+  // It still feeds a little of the loop's fast oscillations back; in the delayed-gauge model of the
+  // tests that grows with the gauge offset, which is why the offset is limited to 0.06 m.
+  const double period = settings_.wave.period;
+  const double mean = reflected_mean_twice_.add(t, reflected_mean_.add(t, reflected, period), period);
+  const double drift_time = settings_.drift_correction_periods * period;
+  correction_velocity_ = -absorption_gain_ * (reflected - mean) - correction_displacement_ / drift_time;
 }
 
 double PistonWavemaker::largest_excursion() const {

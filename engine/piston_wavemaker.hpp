@@ -24,6 +24,21 @@ struct PistonSettings {
 };
 
 // Horizontal paddle motion X(t) = ramp(t) [(S/2) sin wt + S2 sin 2wt] + absorption correction.
+// Mean of a sampled signal over exactly the last `window` seconds (trapezoids, the window's start
+// interpolated); 0 until a whole window is in.
+class RunningMean {
+ public:
+  double add(double time, double value, double window);
+
+ private:
+  struct Sample {
+    double time;
+    double value;
+    double integral;  // of value from the first sample to `time`
+  };
+  std::deque<Sample> samples_;
+};
+
 class PistonWavemaker : public BodyMotion {
  public:
   // `measure_elevation(paddle_x)` returns the surface elevation now at the paddle's gauge, given
@@ -60,6 +75,8 @@ class PistonWavemaker : public BodyMotion {
   double correction_time_ = 0.0;     // time of the last correction update
   double travel_time_ = 0.0;         // s: gauge offset / phase speed of the design wave
   std::deque<std::pair<double, double>> readings_;  // (time, gauge elevation) of the last travel time
+  RunningMean reflected_mean_;        // one-period mean of the reflected-wave estimate
+  RunningMean reflected_mean_twice_;  // and of that mean: the level left out of the correction
 };
 
 }  // namespace flumelab

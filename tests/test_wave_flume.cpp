@@ -74,14 +74,23 @@ TEST_CASE("Active absorption pushes against the reflected wave and holds the mea
   // A positive reflected elevation is absorbed by moving the paddle away from the water.
   REQUIRE(paddle.velocity(0.5).x() - target.velocity(0.5).x() == Approx(-gain * reflected));
   REQUIRE(std::sqrt(9.81 / 0.4) < gain * 1.5);  // close to the shallow-water AWAS gain sqrt(g/d)
-  // A constant reflected signal would make the paddle wander without bound; the drift correction
-  // settles it at X = -gain eta tau (tau = drift periods x T).
+  // A constant elevation at the gauge (a wave set-up, a level change) is no reflected wave. With
+  // the drift spring alone the paddle would settle at X = -gain eta tau (tau = drift periods x T:
+  // 16 cm here). The two-period mean takes the level out after two periods (so the paddle moves at
+  // most gain eta 1.5 T), and the spring then brings the paddle back to its mean position.
   const double tau = s.drift_correction_periods * s.wave.period;
+  double largest = 0.0;
   for (int k = 0; k < 8000; ++k) {
     now += 0.005;
     paddle.advance(now);
+    largest = std::max(largest, std::abs(paddle.correction_displacement()));
   }
-  REQUIRE(paddle.correction_displacement() == Approx(-gain * reflected * tau).epsilon(0.02));
+  std::printf("constant gauge offset of %.0f mm: paddle moved at most %.1f mm (spring alone: %.0f mm), %.1e mm "
+              "after 40 s\n",
+              1000 * reflected, 1000 * largest, 1000 * gain * reflected * tau,
+              1000 * std::abs(paddle.correction_displacement()));
+  REQUIRE(largest <= 1.5 * gain * reflected * s.wave.period);
+  REQUIRE(std::abs(paddle.correction_displacement()) < 1e-3 * gain * reflected * tau);
 }
 
 namespace {
@@ -132,22 +141,27 @@ double rereflection(double offset, bool absorption, double paddle_offset) {
 
 TEST_CASE("Absorption with the gauge in front of the paddle re-reflects almost nothing", "[wavemaker]") {
   // Without absorption the paddle sends the returning wave back whole; with the gauge at the face
-  // the design-frequency absorption is exact; with the 0.05 m offset of the presets the travel-time
-  // correction keeps it so. Reading the offset gauge as if it sat at the face re-reflects 16 % of
+  // the design-frequency absorption is exact; with the 0.05 m offset of the presets (and up to the
+  // 0.06 m limit) the travel-time correction keeps it so. Reading the offset gauge as if it sat at the face re-reflects 16 % of
   // the returning wave and shifts the generated wave's phase: together 54 % of it here.
   const double none = rereflection(0.05, false, 0.05);
   const double at_face = rereflection(0.0, true, 0.0);
   const double naive = rereflection(0.05, true, 0.0);
   const double offset = rereflection(0.05, true, 0.05);
+  const double limit = rereflection(0.06, true, 0.06);
   const double far = rereflection(0.15, true, 0.15);
   std::printf("re-reflection of a returning wave: no absorption %.3f, gauge at face %.4f, 0.05 m read as at the "
-              "face %.4f, 0.05 m %.4f, 0.15 m %.4f\n",
-              none, at_face, naive, offset, far);
+              "face %.4f, 0.05 m %.4f, 0.06 m %.4f, 0.15 m %.4f\n",
+              none, at_face, naive, offset, limit, far);
   CHECK(none == Approx(1.0).margin(0.02));
   CHECK(at_face < 0.03);  // what is left: the drift correction's small phase lead
   CHECK(naive > 0.3);     // the error this test guards against
   CHECK(offset < 0.04);
-  CHECK(far < naive);     // farther gauges do worse (a neutral 2-tau feedback loop): keep it close
+  CHECK(limit < 0.04);    // the largest offset the parameter allows
+  // Farther gauges do worse: the loop has a 2-tau delay, neutral in this model, and the mean
+  // level taken out of the correction feeds a little of its fast oscillations back. At 0.15 m
+  // that grows to 0.75 of the returning wave, hence the parameter's 0.06 m limit.
+  CHECK(far > limit);
 }
 
 TEST_CASE("Probes on still water: gauge at zero, hydrostatic wall pressure, zero velocity", "[probes]") {
