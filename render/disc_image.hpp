@@ -35,7 +35,6 @@ class DiscImage {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  bool empty() const { return width_ == 0 || height_ == 0; }
   // Colour of image pixel (column, row), row 0 at the top as on screen.
   Colour at(int column, int row) const;
 

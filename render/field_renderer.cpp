@@ -179,30 +179,30 @@ RgbaBuffer FieldRenderer::render_in_place(const FieldView& view, FrameStyle styl
   frame.colormap = &p.colormap;
   frame.image_width = p.options.width;
   frame.image_height = p.options.height;
+  PressurePanel* pressure =
+      style == FrameStyle::velocity ? nullptr : (both ? &p.pressure_beside : &p.pressure_alone);
+  VelocityPanel* velocity = style == FrameStyle::pressure ? nullptr : (both ? &p.velocity_beside : &p.velocity_alone);
   std::size_t panel = 0;
-  if (style != FrameStyle::velocity) {
+  if (pressure) {
     frame.layout = &p.layout.panels[panel++];
     frame.minimum = p.pressure_range[0];
     frame.maximum = p.pressure_range[1];
     frame.heading = both ? "(a) pressure" : "";
-    (both ? p.pressure_beside : p.pressure_alone).update(frame);
+    pressure->update(frame);
   }
-  if (style != FrameStyle::pressure) {
+  if (velocity) {
     frame.layout = &p.layout.panels[panel++];
     frame.minimum = p.speed_range[0];
     frame.maximum = p.speed_range[1];
     frame.heading = both ? "(b) velocity" : "";
-    VelocityPanel& velocity = both ? p.velocity_beside : p.velocity_alone;
-    velocity.update(frame);
-    p.last_velocity = &velocity;
+    velocity->update(frame);
+    p.last_velocity = velocity;
   }
   p.context.render();
   const RgbaBuffer picture = p.context.frame();
   // The particles go under what VTK drew (see DiscImage).
-  const std::array<const DiscImage*, 2> particles = {
-      style == FrameStyle::velocity ? nullptr : (both ? p.pressure_beside : p.pressure_alone).particle_image(),
-      style == FrameStyle::pressure ? nullptr : (both ? p.velocity_beside : p.velocity_alone).particle_image()};
-  for (const DiscImage* image : particles) {
+  for (const DiscImage* image : {pressure ? pressure->particle_image() : nullptr,
+                                 velocity ? velocity->particle_image() : nullptr}) {
     if (image) image->lay_under(p.context.writable_pixels(), picture.width, picture.height);
   }
   return picture;

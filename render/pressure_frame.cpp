@@ -56,11 +56,7 @@ void PressurePanel::update(const PanelFrame& frame) {
   const FieldView& view = *frame.view;
   const PanelLayout& layout = *frame.layout;
   const FrameOptions& options = *frame.options;
-  // A refilled table would make VTK rebuild the scalar bar (labels, texture) for every frame.
-  if (table_range_ != std::array<double, 2>{frame.minimum, frame.maximum}) {
-    frame.colormap->fill_lookup_table(table_, frame.minimum, frame.maximum);
-    table_range_ = {frame.minimum, frame.maximum};
-  }
+  refill_lookup_table(*frame.colormap, table_, table_range_, frame.minimum, frame.maximum);
 
   const double spacing = effective_spacing(view);
   const double radius = std::max(0.5 * options.particle_size * spacing, 0.75 / layout.pixels_per_metre);

@@ -87,14 +87,6 @@ void DiscLayer::set_uniform_colour(const RgbColour& colour) {
   actor_->GetProperty()->SetColor(colour.red, colour.green, colour.blue);
 }
 
-void DiscLayer::set_colour_map(vtkScalarsToColors* table, double minimum, double maximum) {
-  mapper_->SetLookupTable(table);
-  mapper_->SetScalarRange(minimum, maximum);
-  mapper_->SetScalarModeToUsePointData();
-  mapper_->SetColorModeToMapScalars();
-  mapper_->ScalarVisibilityOn();
-}
-
 LevelLine::LevelLine() : line_(vtkSmartPointer<vtkPolyData>::New()), actor_(vtkSmartPointer<vtkActor>::New()) {
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(2);
@@ -135,6 +127,13 @@ void place_text(vtkTextActor* text, const std::string& content, double column, d
   property->SetJustification(justification);
   property->SetVerticalJustification(vertical_justification);
   text->SetDisplayPosition(static_cast<int>(std::lround(column)), static_cast<int>(std::lround(image_height - row)));
+}
+
+void refill_lookup_table(const Colormap& colormap, vtkLookupTable* table, std::array<double, 2>& filled_range,
+                         double minimum, double maximum) {
+  if (filled_range == std::array<double, 2>{minimum, maximum}) return;
+  colormap.fill_lookup_table(table, minimum, maximum);
+  filled_range = {minimum, maximum};
 }
 
 vtkSmartPointer<vtkScalarBarActor> make_scalar_bar() {

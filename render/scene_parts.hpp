@@ -8,6 +8,7 @@
 
 #include <vtkActor.h>
 #include <vtkFloatArray.h>
+#include <vtkLookupTable.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
@@ -15,6 +16,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
+#include <array>
 #include <string>
 
 namespace flumelab {
@@ -43,8 +45,10 @@ constexpr double still_water_line = 0.01;
 constexpr double arrows = 0.02;
 }  // namespace layer_depth
 
-// Particles drawn as flat discs (vtkPointGaussianMapper with a disc splat, no lighting), either
-// in one colour or coloured through a lookup table by a per-particle scalar.
+// Particles drawn by VTK as flat discs in one colour (vtkPointGaussianMapper with a disc splat, no
+// lighting): the walls over the smooth pressure field. The point set can also carry one scalar per
+// particle (the fluid's pressures as that field's source). Frames without the smooth field paint
+// particles on the CPU instead (DiscImage).
 class DiscLayer {
  public:
   DiscLayer();
@@ -57,7 +61,6 @@ class DiscLayer {
   void finish_update();  // marks the arrays modified after writing them
   void set_radius(double radius);
   void set_uniform_colour(const RgbColour& colour);
-  void set_colour_map(vtkScalarsToColors* table, double minimum, double maximum);
 
  private:
   vtkSmartPointer<vtkPolyData> cloud_;
@@ -89,6 +92,11 @@ vtkSmartPointer<vtkTextActor> make_text(int font_size, bool bold = false);
 // justification: 0 left, 1 centre, 2 right; vertical: 0 bottom, 1 centre, 2 top.
 void place_text(vtkTextActor* text, const std::string& content, double column, double row, int image_height,
                 int justification, int vertical_justification, int font_size);
+
+// Fills `table` from the colour map for [minimum, maximum] unless `filled_range` says it already
+// holds that range (a refilled table makes VTK rebuild the scalar bar's labels and texture).
+void refill_lookup_table(const Colormap& colormap, vtkLookupTable* table, std::array<double, 2>& filled_range,
+                         double minimum, double maximum);
 
 // Vertical scalar bar with title and labels in black, placed in a rectangle of a panel.
 vtkSmartPointer<vtkScalarBarActor> make_scalar_bar();
