@@ -37,12 +37,16 @@ ProbeRecorder::ProbeRecorder(const SimulationConfig& config, ProbeSeriesSink& si
     sink_.begin_table(kind == std::string("wave-gauge") ? "wave_gauges" : std::string(kind), table.columns());
     tables_.push_back(std::move(table));
   }
+  const auto paddle = wavemaker_columns(config);
+  wavemaker_ = !paddle.empty();
+  if (wavemaker_) sink_.begin_table("wavemaker", paddle);
 }
 
 void ProbeRecorder::on_output(const Simulation& simulation, int) {
   for (const auto& table : tables_)
     sink_.write_row(table.kind() == "wave-gauge" ? "wave_gauges" : table.kind(), simulation.time(),
                     table.sample(simulation));
+  if (wavemaker_) sink_.write_row("wavemaker", simulation.time(), sample_wavemaker(simulation));
 }
 
 const std::vector<double>* ProbeSeries::column(const std::string& name) const {

@@ -39,6 +39,7 @@ class ProbeRecorder : public RunObserver {
 
  private:
   std::vector<ProbeTable> tables_;
+  bool wavemaker_ = false;   // probes/wavemaker.csv: the piston's record
   ProbeSeriesSink& sink_;
 };
 

@@ -45,6 +45,12 @@ int validate_command(const ValidateOptions& options) {
     WaveValidationTolerances tolerances;
     if (options.full) tolerances.pressure = 0.03;
     const bool quiet = options.quiet || options.json;
+    SimulationConfig progressive = load_preset(dir + "/validation-progressive-wave.toml");
+    if (options.full) progressive.sph.dp_m *= 0.5;
+    r = validate_progressive_wave(progressive, options.work_directory + "/validation-progressive-wave", tolerances,
+                                  quiet);
+    rows.insert(rows.end(), r.begin(), r.end());
+    write_plots(options.work_directory + "/validation-progressive-wave", options.json);
     SimulationConfig standing = load_preset(dir + "/validation-standing-wave.toml");
     if (options.full) standing.sph.dp_m *= 0.5;
     r = validate_standing_wave(standing, options.work_directory + "/validation-standing-wave", tolerances, quiet);

@@ -169,4 +169,66 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
   return rows;
 }
 
+double height_decay_per_metre(const std::vector<double>& x, const std::vector<double>& height) {
+  const std::size_t n = std::min(x.size(), height.size());
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+  double mx = 0.0, mh = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    mx += x[k] / n;
+    mh += height[k] / n;
+  }
+  double sxx = 0.0, sxh = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxh += (x[k] - mx) * (height[k] - mh);
+  }
+  if (sxx <= 0.0) return std::numeric_limits<double>::quiet_NaN();
+  const double slope = sxh / sxx;
+  const double first = *std::min_element(x.begin(), x.begin() + n);
+  return -slope / (mh + slope * (first - mx));
+}
+
+std::vector<ValidationRow> validate_progressive_wave(const SimulationConfig& config, const std::string& run_directory,
+                                                     const WaveValidationTolerances& tol, bool quiet) {
+  run_case(config, run_directory, quiet, true, 0);
+  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const auto& time = gauges.columns.at(0);
+  const double period = config.wavemaker.period_s, target = config.wavemaker.height_m;
+  const double start = config.analysis.window_start_s, end = config.analysis.window_end_s;
+  const std::string name = "progressive wave (2.2 waves, beach)";
+  std::vector<ValidationRow> rows;
+  std::vector<double> xs, heights;
+  for (const auto& probe : config.probes) {
+    if (probe.kind != "wave-gauge") continue;
+    const double height = mean_period_range(time, column(gauges, probe.name + "_eta_m"), period, start, end);
+    xs.push_back(probe.x_m);
+    heights.push_back(height);
+    char quantity[96];
+    std::snprintf(quantity, sizeof quantity, "wave height at x=%.2f m / H", probe.x_m);
+    ValidationRow r = row(name, quantity, 1.0, std::nan(""), height / target, tol.incident_height);
+    // Judged at the first gauge (what the paddle makes); further on the loss is judged per metre below.
+    if (xs.size() > 1) {
+      r.tolerance = 1.0;
+      r.pass = std::isfinite(r.ours);
+    }
+    rows.push_back(r);
+  }
+  if (xs.empty()) throw std::runtime_error(config.case_info.name + ": the progressive-wave case declares no wave gauge");
+  ValidationRow d;
+  d.case_name = name;
+  char quantity[96];
+  std::snprintf(quantity, sizeof quantity, "wave-height decay per metre (x=%.2f-%.2f m)",
+                *std::min_element(xs.begin(), xs.end()), *std::max_element(xs.begin(), xs.end()));
+  d.quantity = quantity;
+  d.reference = "theory 0";
+  d.theory = 0.0;
+  d.paper = std::nan("");
+  d.ours = height_decay_per_metre(xs, heights);
+  d.error = std::abs(d.ours);
+  d.tolerance = tol.progressive_decay_per_metre;
+  d.pass = std::isfinite(d.ours) && d.error <= d.tolerance;
+  rows.push_back(d);
+  return rows;
+}
+
 }  // namespace flumelab

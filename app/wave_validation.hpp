@@ -12,6 +12,9 @@ struct WaveValidationTolerances {
   double incident_height = 0.05;      // relative to H
   double pressure = 0.06;             // relative to the theory maxima
   double decay_per_metre = 0.05;      // relative incident-height loss per metre
+  // Progressive wave on a beach: the height loss per metre along the flume. 2 %/m over the 2.5-3.5 m
+  // between paddle and structure in the paper's flumes keeps the incident height within the 5 % above.
+  double progressive_decay_per_metre = 0.02;
 };
 
 // Runs the case into run_directory (overwritten) and measures it.
@@ -19,6 +22,15 @@ std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config
                                                   const WaveValidationTolerances& tolerances, bool quiet);
 std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tolerances, bool quiet);
+
+// The section 2.2 waves on a beach (passive damping zone, no structure, no absorption): the wave
+// height at every gauge against H, and its loss per metre along the flume (least-squares line
+// through the gauges' heights, relative to the line's value at the first gauge).
+std::vector<ValidationRow> validate_progressive_wave(const SimulationConfig& config, const std::string& run_directory,
+                                                     const WaveValidationTolerances& tolerances, bool quiet);
+
+// Relative loss per metre of a height H(x): -slope / H_line(x_first) of the least-squares line.
+double height_decay_per_metre(const std::vector<double>& x, const std::vector<double>& height);
 
 // Mean over the whole periods in [start, end] of the per-period range (max - min) or maximum.
 double mean_period_range(const std::vector<double>& time, const std::vector<double>& values, double period,

@@ -21,6 +21,7 @@ PistonSettings piston_settings(const SimulationConfig& c) {
   s.absorption = c.wavemaker.absorption == "on";
   s.drift_correction_periods = c.wavemaker.drift_correction_periods;
   s.gauge_offset = c.wavemaker.absorption_gauge_offset_m;
+  s.near_field_correction = c.wavemaker.absorption_near_field == "on";
   return s;
 }
 

@@ -81,6 +81,41 @@ double piston_stroke(const LinearWave& wave) {
   return wave.height / piston_height_to_stroke(wave.kd());
 }
 
+namespace {
+
+// Sum over the piston's evanescent modes of -a_n cos(q_n d) e^{-q_n x} / q_n^power.
+double evanescent_sum(const LinearWave& wave, double x, int power, int modes) {
+  const double d = wave.depth, w2 = wave.angular_frequency * wave.angular_frequency, g = wave.gravity;
+  double total = 0.0;
+  for (int n = 1; n <= modes; ++n) {
+    // Root of w^2 + g q tan(q d) = 0 in ((n - 1/2) pi / d, n pi / d), by bisection (the function
+    // rises from -infinity to w^2 across the interval).
+    double lo = (n - 0.5) * pi / d, hi = n * pi / d;
+    const double span = hi - lo;
+    lo += 1e-12 * span;
+    hi -= 1e-12 * span;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (w2 + g * mid * std::tan(mid * d) < 0.0) lo = mid; else hi = mid;
+    }
+    const double q = 0.5 * (lo + hi);
+    const double a = (std::sin(q * d) / q) / (0.5 * d + std::sin(2.0 * q * d) / (4.0 * q));
+    total += -a * std::cos(q * d) * std::exp(-q * x) / std::pow(q, power);
+  }
+  return total;
+}
+
+}  // namespace
+
+double piston_near_field_gain(const LinearWave& wave, double distance, int modes) {
+  if (!(distance >= 0.0)) throw std::invalid_argument("piston near field: the distance must be >= 0");
+  return wave.angular_frequency * wave.angular_frequency / wave.gravity * evanescent_sum(wave, distance, 1, modes);
+}
+
+double piston_near_field_volume(const LinearWave& wave, int modes) {
+  return wave.angular_frequency * wave.angular_frequency / wave.gravity * evanescent_sum(wave, 0.0, 2, modes);
+}
+
 double madsen_second_harmonic_amplitude(const LinearWave& wave) {
   const double kd = wave.kd();
   const double height_to_stroke = piston_height_to_stroke(kd);

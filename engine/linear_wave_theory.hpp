@@ -36,6 +36,20 @@ double piston_height_to_stroke(double kd);
 // Full stroke S = H / (H/S) for the wave's height.
 double piston_stroke(const LinearWave& wave);
 
+// ---- Near field of a piston (Havelock 1929; Dean & Dalrymple 1991, sec. 6.3) --------------------
+// Besides the progressive wave, a piston's motion X(t) at frequency omega makes evanescent modes
+// phi_n ~ cos q_n(z'+d) e^{-q_n x}, omega^2 = -g q_n tan(q_n d), (n - 1/2) pi < q_n d < n pi. Their
+// surface elevation at distance x from the face is in phase with the displacement:
+//     eta_near(x, t) = nu(x) X(t),   nu = (omega^2 / g) sum_n -a_n cos(q_n d) e^{-q_n x} / q_n,
+//     a_n = (sin(q_n d) / q_n) / (d/2 + sin(2 q_n d) / (4 q_n))   (the piston's uniform velocity in mode n).
+// For the section 2.2 waves (kd = 2.55) nu(0.05 m) = 0.48: a gauge 5 cm from the paddle reads the
+// progressive wave plus 26 % of its amplitude in quadrature. `modes` evanescent modes are summed
+// (the terms fall off like e^{-q_n x} / n^2). Throws std::invalid_argument for x < 0.
+double piston_near_field_gain(const LinearWave& wave, double distance, int modes = 400);
+// Water volume (per unit width, per metre of displacement) held by the near field,
+// (omega^2 / g) sum_n -a_n cos(q_n d) / q_n^2. Mass conservation: H/S / k + this = d (tested).
+double piston_near_field_volume(const LinearWave& wave, int modes = 400);
+
 // ---- Madsen (1971) second-order piston motion ---------------------------------------------------
 // Paddle displacement (from its mean position, positive towards the waves):
 //     X(t) = (S/2) sin(omega t) + S2 sin(2 omega t)

@@ -151,6 +151,10 @@ std::vector<ParameterSpec> make_table() {
              "the paddle by the design wave's travel time; the absorption loop's delay grows with it, and past "
              "0.06 m it re-reflects more and more; default 0.05 m)",
              [](C& c) -> Real& { return c.wavemaker.absorption_gauge_offset_m; }),
+      text("wavemaker.absorption_near_field", "Near-field correction", {"on", "off"},
+           "on: the paddle's own evanescent near field (linear theory at the gauge's offset) is taken out of "
+           "the absorption gauge's reading before it is compared with the target wave",
+           [](C& c) -> std::string& { return c.wavemaker.absorption_near_field; }),
       number("wavemaker.drift_correction_periods", "Drift correction", "periods", 0.5, 100.0,
              "time constant pulling the absorbing paddle back to its mean position",
              [](C& c) -> Real& { return c.wavemaker.drift_correction_periods; }),

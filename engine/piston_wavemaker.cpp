@@ -5,8 +5,29 @@
 
 namespace flumelab {
 
+void DelayLine::add(double time, double value) {
+  samples_.emplace_back(time, value);
+  // Keep one sample at or before the oldest time still asked for.
+  while (samples_.size() > 2 && samples_[1].first <= time - length_) samples_.pop_front();
+}
+
+double DelayLine::at(double time) const {
+  if (samples_.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (time <= samples_.front().first) return samples_.front().second;
+  for (std::size_t k = 1; k < samples_.size(); ++k) {
+    const auto& [t1, v1] = samples_[k];
+    if (t1 < time) continue;
+    const auto& [t0, v0] = samples_[k - 1];
+    return t1 > t0 ? v0 + (v1 - v0) * (time - t0) / (t1 - t0) : v1;
+  }
+  return samples_.back().second;
+}
+
 PistonWavemaker::PistonWavemaker(PistonSettings settings, std::function<double(double)> measure_elevation)
-    : settings_(settings), measure_elevation_(std::move(measure_elevation)) {
+    : settings_(settings),
+      measure_elevation_(std::move(measure_elevation)),
+      readings_(settings.gauge_offset > 0.0 ? settings.gauge_offset / settings.wave.phase_speed : 0.0),
+      absorption_velocities_(0.25 * settings.wave.period) {
   omega_ = settings_.wave.angular_frequency;
   stroke_ = piston_stroke(settings_.wave);
   second_amplitude_ = settings_.second_order ? madsen_second_harmonic_amplitude(settings_.wave) : 0.0;
@@ -15,6 +36,21 @@ PistonWavemaker::PistonWavemaker(PistonSettings settings, std::function<double(d
   // In shallow water m1 -> kd and the gain becomes sqrt(g/d), the classic AWAS value.
   absorption_gain_ = omega_ / piston_height_to_stroke(settings_.wave.kd());
   travel_time_ = settings_.gauge_offset > 0.0 ? settings_.gauge_offset / settings_.wave.phase_speed : 0.0;
+  if (settings_.absorption && settings_.near_field_correction) {
+    const LinearWave& w = settings_.wave;
+    const double offset = std::max(0.0, settings_.gauge_offset);
+    near_field_gain_ = piston_near_field_gain(w, offset);
+    near_field_gain_second_ =
+        piston_near_field_gain(make_linear_wave(0.5 * w.period, w.height, w.depth, w.gravity), offset);
+  }
+}
+
+double PistonWavemaker::near_field_elevation(double t, double correction) const {
+  // Each part of the motion at its own frequency; the correction (absorbing design-frequency
+  // waves) at the design frequency.
+  const double first = ramp(t) * 0.5 * stroke_ * std::sin(omega_ * t) + correction;
+  const double second = ramp(t) * second_amplitude_ * std::sin(2.0 * omega_ * t);
+  return near_field_gain_ * first + near_field_gain_second_ * second;
 }
 
 double PistonWavemaker::ramp(double t) const {
@@ -82,22 +118,30 @@ void PistonWavemaker::advance(Real t) {
   correction_displacement_ += correction_velocity_ * (t - correction_time_);
   correction_time_ = t;
   if (!settings_.absorption || !measure_elevation_) return;
-  const double measured = measure_elevation_(displacement(t).x());
-  if (!std::isfinite(measured)) return;  // no reading now (gauge dry): keep the correction
-  readings_.emplace_back(t, measured);
+  const double gauge = measure_elevation_(displacement(t).x());
+  if (!std::isfinite(gauge)) return;  // no reading now (gauge dry): keep the correction
+  // The gauge sees the paddle's evanescent near field as well as the waves (26 % of the wave
+  // amplitude, in quadrature, at 5 cm in the section 2.2 case). Left in, it reads as a reflected
+  // wave and moves the paddle off its target motion: by 27 % of the stroke in the linear model of
+  // the tests. The near field is local, so it comes out at the reading's own time.
+  // Only the correction's oscillation makes a near field: its displacement at the design
+  // frequency is its absorbing velocity of a quarter period ago over omega. Its slow part (the
+  // paddle's drift) makes none, and counted in (the displacement itself, or high-passed over two
+  // periods) it closed a slow positive loop through the reflected estimate (gain x near-field gain
+  // = 2 /s here) that walked the paddle 2-4 cm off and out of the flume at dp = 0.02 m.
+  const double period = settings_.wave.period;
+  const double absorbing = absorption_velocities_.at(t - 0.25 * period);
+  const double near_field = near_field_elevation(t, std::isfinite(absorbing) ? absorbing / omega_ : 0.0);
+  last_reading_ = gauge;
+  last_near_field_ = near_field;
+  readings_.add(t, gauge - near_field);
   // At the gauge the returning wave is tau ahead of the paddle and the paddle's wave tau behind, so
   // the reading of tau ago holds the reflected wave at the paddle now plus the outgoing wave of
   // 2 tau ago, which under absorption is the target (linear, design frequency). With the offset
   // read as if it were zero, a 0.05 m offset at kd = 2.5 sends back 16 % of the returning wave.
-  const double then = t - travel_time_;
-  while (readings_.size() > 1 && readings_[1].first <= then) readings_.pop_front();
-  if (readings_.empty() || readings_.front().first > then) return;  // no reading old enough yet
-  double reading = readings_.front().second;
-  if (readings_.size() > 1 && readings_.front().first < then) {
-    const auto& [t0, e0] = readings_[0];
-    const auto& [t1, e1] = readings_[1];
-    reading = e0 + (e1 - e0) * (then - t0) / (t1 - t0);
-  }
+  if (!std::isfinite(first_reading_time_)) first_reading_time_ = t;
+  if (t - travel_time_ < first_reading_time_) return;  // no reading old enough yet
+  const double reading = readings_.at(t - travel_time_);
   const double reflected = reading - target_elevation(t - 2.0 * travel_time_);
   // Only the oscillating part is a reflected wave. The mean (the standing wave's set-up at the
   // gauge, a few mm in the section 2.2 case) would otherwise hold the paddle back by
@@ -106,10 +150,13 @@ void PistonWavemaker::advance(Real t) {
   // triangular window of two periods): it passes no harmonic of the design wave and is smooth.
   // It still feeds a little of the loop's fast oscillations back; in the delayed-gauge model of the
   // tests that grows with the gauge offset, which is why the offset is limited to 0.06 m.
-  const double period = settings_.wave.period;
   const double mean = reflected_mean_twice_.add(t, reflected_mean_.add(t, reflected, period), period);
+  last_reflected_ = reflected;
+  last_reflected_mean_ = mean;
   const double drift_time = settings_.drift_correction_periods * period;
-  correction_velocity_ = -absorption_gain_ * (reflected - mean) - correction_displacement_ / drift_time;
+  const double absorbing_velocity = -absorption_gain_ * (reflected - mean);
+  absorption_velocities_.add(t, absorbing_velocity);
+  correction_velocity_ = absorbing_velocity - correction_displacement_ / drift_time;
 }
 
 double PistonWavemaker::largest_excursion() const {

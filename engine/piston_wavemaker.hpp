@@ -10,6 +10,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <utility>
 
 namespace flumelab {
@@ -21,6 +22,9 @@ struct PistonSettings {
   bool absorption = true;
   double drift_correction_periods = 4.0;
   double gauge_offset = 0.0;     // m: how far in front of the paddle measure_elevation samples
+  // Take the paddle's own near field (evanescent modes, piston_near_field_gain) out of the gauge
+  // reading before it is compared with the target wave.
+  bool near_field_correction = true;
 };
 
 // Horizontal paddle motion X(t) = ramp(t) [(S/2) sin wt + S2 sin 2wt] + absorption correction.
@@ -39,6 +43,19 @@ class RunningMean {
   std::deque<Sample> samples_;
 };
 
+// A sampled signal kept for `length` seconds and read back, interpolated, at an earlier time.
+class DelayLine {
+ public:
+  explicit DelayLine(double length) : length_(length) {}
+  void add(double time, double value);
+  // The value at `time` (linear between samples); NaN before the first sample.
+  double at(double time) const;
+
+ private:
+  double length_;
+  std::deque<std::pair<double, double>> samples_;
+};
+
 class PistonWavemaker : public BodyMotion {
  public:
   // `measure_elevation(paddle_x)` returns the surface elevation now at the paddle's gauge, given
@@ -55,6 +72,14 @@ class PistonWavemaker : public BodyMotion {
   double stroke() const { return stroke_; }
   double second_harmonic_amplitude() const { return second_amplitude_; }
   double correction_displacement() const { return correction_displacement_; }
+  double correction_velocity() const { return correction_velocity_; }
+  // The last absorption update: the gauge's reading, the paddle's near field modelled there, and
+  // the reflected-wave estimate (the near-field-free reading moved to the paddle's time, less the
+  // target) with its two-period mean, which the correction leaves out. NaN before the first update.
+  double absorption_reading() const { return last_reading_; }
+  double near_field_estimate() const { return last_near_field_; }
+  double reflected_estimate() const { return last_reflected_; }
+  double reflected_mean() const { return last_reflected_mean_; }
   double largest_excursion() const;   // bound on |X| for the geometry (with absorption margin)
 
  private:
@@ -63,6 +88,9 @@ class PistonWavemaker : public BodyMotion {
   double target_displacement(double time) const;
   double target_velocity(double time) const;
   double target_acceleration(double time) const;
+  // At the gauge, from the paddle's oscillating motion now (`correction`: the absorption
+  // correction's oscillating displacement).
+  double near_field_elevation(double time, double correction) const;
 
   PistonSettings settings_;
   std::function<double(double)> measure_elevation_;
@@ -74,9 +102,17 @@ class PistonWavemaker : public BodyMotion {
   double correction_displacement_ = 0.0;
   double correction_time_ = 0.0;     // time of the last correction update
   double travel_time_ = 0.0;         // s: gauge offset / phase speed of the design wave
-  std::deque<std::pair<double, double>> readings_;  // (time, gauge elevation) of the last travel time
+  double near_field_gain_ = 0.0;      // piston_near_field_gain at the gauge, design frequency
+  double near_field_gain_second_ = 0.0;  // the same at twice it (the Madsen harmonic's motion)
+  double first_reading_time_ = std::numeric_limits<double>::quiet_NaN();
+  DelayLine readings_;                // near-field-free gauge elevation over the last travel time
+  DelayLine absorption_velocities_;   // the correction's absorbing part over the last quarter period
   RunningMean reflected_mean_;        // one-period mean of the reflected-wave estimate
   RunningMean reflected_mean_twice_;  // and of that mean: the level left out of the correction
+  double last_reading_ = std::numeric_limits<double>::quiet_NaN();
+  double last_near_field_ = std::numeric_limits<double>::quiet_NaN();
+  double last_reflected_ = std::numeric_limits<double>::quiet_NaN();
+  double last_reflected_mean_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace flumelab

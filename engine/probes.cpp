@@ -2,6 +2,7 @@
 #include "engine/probes.hpp"
 
 #include "engine/parameters.hpp"
+#include "engine/piston_wavemaker.hpp"
 
 #include <cmath>
 #include <limits>
@@ -118,6 +119,29 @@ std::vector<double> ProbeTable::sample(const Simulation& simulation) const {
     }
   }
   return row;
+}
+
+std::vector<ProbeColumn> wavemaker_columns(const SimulationConfig& config) {
+  if (config.wavemaker.type != "piston") return {};
+  return {{"paddle", "paddle_x_m", "m"},
+          {"paddle", "paddle_u_m_s", "m/s"},
+          {"paddle", "correction_x_m", "m"},
+          {"paddle", "correction_u_m_s", "m/s"},
+          {"paddle", "absorption_gauge_eta_m", "m"},
+          {"paddle", "near_field_eta_m", "m"},
+          {"paddle", "reflected_eta_m", "m"},
+          {"paddle", "reflected_mean_m", "m"}};
+}
+
+std::vector<double> sample_wavemaker(const Simulation& simulation) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto* piston = dynamic_cast<const PistonWavemaker*>(simulation.body_motion(1));
+  if (!piston) return std::vector<double>(wavemaker_columns(simulation.config()).size(), nan);
+  const double t = simulation.time();
+  return {piston->displacement(t).x(),      piston->velocity(t).x(),        piston->correction_displacement(),
+          piston->correction_velocity(),    piston->absorption_reading(),   piston->near_field_estimate(),
+          piston->reflected_estimate(),
+          piston->reflected_mean()};
 }
 
 }  // namespace flumelab

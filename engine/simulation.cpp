@@ -121,6 +121,10 @@ BodyMotion* Simulation::body_motion(int body) {
   return body > 0 && body < static_cast<int>(motions_.size()) ? motions_[body].get() : nullptr;
 }
 
+const BodyMotion* Simulation::body_motion(int body) const {
+  return body > 0 && body < static_cast<int>(motions_.size()) ? motions_[body].get() : nullptr;
+}
+
 Real Simulation::kernel_value(Real r) const {
   return std::visit([r](const auto& kernel) { return kernel.value(r); }, implementation_->kernel);
 }

@@ -36,6 +36,7 @@ class Simulation {
   // Attaches a prescribed motion to boundary body `body` (> 0).
   void set_body_motion(int body, std::unique_ptr<BodyMotion> motion);
   BodyMotion* body_motion(int body);
+  const BodyMotion* body_motion(int body) const;
 
   // Advances one step; dt never carries the time past `time_limit`. Returns dt.
   Real step(Real time_limit);

@@ -63,6 +63,7 @@ struct WavemakerSection {
   Real ramp_periods = 2.0;            // smooth start over this many periods
   std::string absorption = "on";      // "on" | "off": active absorption (AWAS-style)
   Real absorption_gauge_offset_m = 0.05;  // where the paddle's own gauge sits, in front of the paddle
+  std::string absorption_near_field = "on";  // "on" | "off": take the paddle's near field out of the reading
   Real drift_correction_periods = 4.0;    // time constant that pulls the paddle back to its mean position
 };
 

@@ -64,6 +64,7 @@ TEST_CASE("Active absorption pushes against the reflected wave and holds the mea
   double reflected = 0.01;
   double now = 0.5;
   PistonWavemaker* self = nullptr;
+  s.near_field_correction = false;  // the model gauge reads no near field
   PistonWavemaker paddle(s, [&](double) { return self->target_elevation(now) + reflected; });
   self = &paddle;
   paddle.advance(0.5);
@@ -99,13 +100,15 @@ namespace {
 // its face is U/G + R (a paddle at rest reflects the returning wave R fully), and the gauge
 // `offset` in front reads the outgoing wave of one travel time ago plus R of one travel time
 // ahead. Returns the largest |outgoing - target| over the last five periods, over |R|.
-// `paddle_offset` is the offset the paddle is told (0: it reads the gauge as if at the face).
+// `paddle_offset` is the offset the paddle is told (0: it reads the gauge as if at the face). The
+// model has no near field (the next test has one), so the paddle is told not to correct for it.
 double rereflection(double offset, bool absorption, double paddle_offset) {
   PistonSettings s;
   s.wave = make_linear_wave(0.8, 0.08, 0.4);  // paper section 2.2: kd = 2.55
   s.ramp_periods = 2.0;
   s.absorption = absorption;
   s.gauge_offset = paddle_offset;
+  s.near_field_correction = false;
   const double gain = s.wave.angular_frequency / piston_height_to_stroke(s.wave.kd());
   const double tau = offset / s.wave.phase_speed, w = s.wave.angular_frequency;
   const double returning = 0.3 * 0.5 * s.wave.height;  // a structure reflecting 30 %
@@ -162,6 +165,75 @@ TEST_CASE("Absorption with the gauge in front of the paddle re-reflects almost n
   // level taken out of the correction feeds a little of its fast oscillations back. At 0.15 m
   // that grows to 0.75 of the returning wave, hence the parameter's 0.06 m limit.
   CHECK(far > limit);
+}
+
+namespace {
+
+// A paddle making waves with nothing coming back; its gauge `offset` in front reads the design
+// wave there plus the paddle's evanescent near field nu X (linear piston theory). Returns the
+// absorption correction's largest displacement over the last five periods, over the stroke
+// amplitude S/2: how far the paddle strays from the motion that makes the target wave.
+double stray_motion(double offset, bool correct_near_field) {
+  PistonSettings s;
+  s.wave = make_linear_wave(0.8, 0.08, 0.4);
+  s.ramp_periods = 2.0;
+  s.gauge_offset = offset;
+  s.near_field_correction = correct_near_field;
+  const double nu = piston_near_field_gain(s.wave, offset), k = s.wave.wavenumber, w = s.wave.angular_frequency;
+  const double ramp_length = s.ramp_periods * s.wave.period;
+  double now = 0.0;
+  // The design wave at the gauge, with the paddle's start ramp (the same cosine ramp), plus the near field.
+  PistonWavemaker paddle(s, [&](double x) {
+    const double ramp = now >= ramp_length ? 1.0 : 0.5 * (1.0 - std::cos(M_PI * now / ramp_length));
+    return ramp * 0.5 * s.wave.height * std::cos(w * now - k * offset) + nu * x;
+  });
+  double worst = 0.0;
+  for (int k2 = 1; now < 20.0; ++k2) {
+    now = k2 * 2e-4;
+    paddle.advance(now);
+    if (now > 20.0 - 5 * s.wave.period) worst = std::max(worst, std::abs(paddle.correction_displacement()));
+  }
+  return worst / (0.5 * paddle.stroke());
+}
+
+}  // namespace
+
+TEST_CASE("Absorption takes the paddle's own near field out of its gauge's reading", "[wavemaker]") {
+  // 5 cm in front of the paddle the near field is 26 % of the wave amplitude, in quadrature. Read
+  // as a reflected wave it moves the paddle off its target motion by about as much; corrected,
+  // the paddle keeps to the target.
+  const double left_in = stray_motion(0.05, false);
+  const double corrected = stray_motion(0.05, true);
+  const double at_face = stray_motion(0.0, true);
+  std::printf("absorbing paddle with no returning wave, correction / (S/2): near field left in %.3f, corrected "
+              "%.4f (gauge at the face, corrected: %.4f)\n",
+              left_in, corrected, at_face);
+  CHECK(left_in > 0.15);
+  CHECK(corrected < 0.02);
+  CHECK(at_face < 0.02);
+}
+
+TEST_CASE("Piston near field: mass conservation and decay away from the paddle", "[wavemaker]") {
+  // Linear piston theory: the paddle's displaced volume X d is held by the progressive wave
+  // (H/S X / k, the wave's volume in front of the paddle) and the evanescent modes together.
+  for (double period : {0.8, 1.0, 1.4, 3.0}) {
+    const LinearWave w = make_linear_wave(period, 0.05, 0.4);
+    const double progressive = piston_height_to_stroke(w.kd()) / w.wavenumber;
+    INFO("T = " << period);
+    REQUIRE(progressive + piston_near_field_volume(w) == Approx(w.depth).epsilon(1e-6));
+  }
+  const LinearWave w = make_linear_wave(0.8, 0.08, 0.4);
+  const double m1 = piston_height_to_stroke(w.kd());
+  const double at_gauge = piston_near_field_gain(w, 0.05);
+  std::printf("piston near field (T = 0.8 s, d = 0.4 m): %.4f at the face, %.4f at 5 cm, %.4f at 10 cm of the wave "
+              "amplitude\n",
+              piston_near_field_gain(w, 0.0) / m1, at_gauge / m1, piston_near_field_gain(w, 0.1) / m1);
+  // The independent mode sum of the issue-3 notes (bisection roots, midpoint quadrature): 0.2584.
+  REQUIRE(at_gauge / m1 == Approx(0.2584).margin(2e-4));
+  REQUIRE(piston_near_field_gain(w, 0.0) > at_gauge);
+  REQUIRE(piston_near_field_gain(w, 0.1) < at_gauge);
+  REQUIRE(std::abs(piston_near_field_gain(w, 2.0)) < 1e-3 * at_gauge);  // like e^{-q1 x}, q1 > pi / (2 d)
+  REQUIRE_THROWS_AS(piston_near_field_gain(w, -0.01), std::invalid_argument);
 }
 
 TEST_CASE("Probes on still water: gauge at zero, hydrostatic wall pressure, zero velocity", "[probes]") {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -60,4 +61,31 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
   print_and_check(validate_wall_pressure(config, dir.string(), tolerances, true));
+}
+
+TEST_CASE("Wave-height decay per metre: exact for a straight line, scale-free, zero for a flat one", "[validation]") {
+  // H(x) = H0 (1 - r (x - x0)) has the loss r per metre relative to H(x0), whatever H0.
+  const std::vector<double> x = {0.5, 1.0, 1.5, 2.0, 3.0};
+  for (double h0 : {0.08, 1.0})
+    for (double r : {0.0, 0.013, 0.2}) {
+      std::vector<double> h;
+      for (double xi : x) h.push_back(h0 * (1.0 - r * (xi - 0.5)));
+      REQUIRE(height_decay_per_metre(x, h) == Approx(r).margin(1e-12));
+    }
+  // Gauges in any order; scatter about the line leaves the least-squares slope.
+  REQUIRE(height_decay_per_metre({2.0, 0.5, 1.0}, {0.9, 1.0, 1.0}) == Approx(5.0 / 71.0).epsilon(1e-12));
+  REQUIRE(std::isnan(height_decay_per_metre({1.0}, {1.0})));
+}
+
+TEST_CASE("Progressive wave on a beach: the paddle's height and its loss along the flume, shortened",
+          "[validation][waves]") {
+  SimulationConfig config = load_preset(preset_directory() + "/validation-progressive-wave.toml");
+  config.sph.dp_m = 0.02;
+  const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_progressive_wave";
+  // At H/dp = 4 the height at 0.5 m was 1.00 H and the loss 5.4 %/m (full case: dp = 0.01 m,
+  // 5 % and 2 %/m). 30 % and 10 %/m still catch a paddle that makes no or half a wave, or a beach
+  // that reflects (the heights would then swing between gauges).
+  WaveValidationTolerances tolerances = coarse_tolerances();
+  tolerances.progressive_decay_per_metre = 0.10;
+  print_and_check(validate_progressive_wave(config, dir.string(), tolerances, true));
 }
