@@ -18,6 +18,7 @@ PistonSettings piston_settings(const SimulationConfig& c) {
   s.wave = make_linear_wave(c.wavemaker.period_s, c.wavemaker.height_m, c.water.depth_m, c.physics.gravity_m_s2);
   s.second_order = c.wavemaker.order == "second";
   s.ramp_periods = c.wavemaker.ramp_periods;
+  s.generation_periods = c.wavemaker.generation_periods;
   s.absorption = c.wavemaker.absorption == "on";
   s.drift_correction_periods = c.wavemaker.drift_correction_periods;
   s.gauge_offset = c.wavemaker.absorption_gauge_offset_m;

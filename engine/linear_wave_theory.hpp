@@ -1,4 +1,4 @@
-// Linear (Airy) wave theory; Biesel (1951) piston transfer; Madsen (1971) second-order paddle.
+// Linear (Airy) wave theory; Biesel (1951) piston transfer, Havelock (1929) near field; Madsen (1971).
 #pragma once
 
 namespace flumelab {

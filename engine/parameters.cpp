@@ -143,6 +143,10 @@ std::vector<ParameterSpec> make_table() {
            [](C& c) -> std::string& { return c.wavemaker.order; }),
       number("wavemaker.ramp_periods", "Start ramp", "periods", 0.0, 50.0, "smooth start of the paddle motion",
              [](C& c) -> Real& { return c.wavemaker.ramp_periods; }),
+      number("wavemaker.generation_periods", "Wave train length", "periods", 0.0, 100000.0,
+             "0: waves for the whole run; > 0: the paddle stops making waves after this many periods, ramped "
+             "down like the start (a wave train, e.g. to test the absorption alone)",
+             [](C& c) -> Real& { return c.wavemaker.generation_periods; }),
       text("wavemaker.absorption", "Active absorption", {"on", "off"},
            "on: the paddle absorbs waves coming back from the structure (AWAS-style velocity correction)",
            [](C& c) -> std::string& { return c.wavemaker.absorption; }),

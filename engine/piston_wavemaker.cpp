@@ -53,17 +53,39 @@ double PistonWavemaker::near_field_elevation(double t, double correction) const 
   return near_field_gain_ * first + near_field_gain_second_ * second;
 }
 
-double PistonWavemaker::ramp(double t) const {
-  const double length = settings_.ramp_periods * settings_.wave.period;
-  if (length <= 0.0 || t >= length) return 1.0;
+namespace {
+
+// Cosine ramp from 0 at t = 0 to 1 at t = length (a step at t = 0 for length <= 0), and its rate.
+double cosine_ramp(double t, double length) {
+  if (length <= 0.0) return t >= 0.0 ? 1.0 : 0.0;
+  if (t >= length) return 1.0;
   if (t <= 0.0) return 0.0;
   return 0.5 * (1.0 - std::cos(M_PI * t / length));
 }
 
-double PistonWavemaker::ramp_rate(double t) const {
-  const double length = settings_.ramp_periods * settings_.wave.period;
+double cosine_ramp_rate(double t, double length) {
   if (length <= 0.0 || t >= length || t <= 0.0) return 0.0;
   return 0.5 * M_PI / length * std::sin(M_PI * t / length);
+}
+
+}  // namespace
+
+// The start ramp, times (with generation_periods > 0) the same ramp down after that many periods.
+double PistonWavemaker::ramp(double t) const {
+  const double length = settings_.ramp_periods * settings_.wave.period;
+  const double up = cosine_ramp(t, length);
+  if (settings_.generation_periods <= 0.0) return up;
+  const double stop = settings_.generation_periods * settings_.wave.period;
+  return up * (1.0 - cosine_ramp(t - stop, length));
+}
+
+double PistonWavemaker::ramp_rate(double t) const {
+  const double length = settings_.ramp_periods * settings_.wave.period;
+  const double up = cosine_ramp(t, length), up_rate = cosine_ramp_rate(t, length);
+  if (settings_.generation_periods <= 0.0) return up_rate;
+  const double stop = settings_.generation_periods * settings_.wave.period;
+  const double down = 1.0 - cosine_ramp(t - stop, length), down_rate = -cosine_ramp_rate(t - stop, length);
+  return up_rate * down + up * down_rate;
 }
 
 double PistonWavemaker::target_displacement(double t) const {

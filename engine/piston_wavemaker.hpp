@@ -19,6 +19,9 @@ struct PistonSettings {
   LinearWave wave;               // target incident wave
   bool second_order = false;     // add Madsen's second-harmonic paddle motion
   double ramp_periods = 2.0;
+  // > 0: stop making waves after this many periods (ramped down like the start): a wave train for
+  // testing the absorption alone. 0: waves for the whole run.
+  double generation_periods = 0.0;
   bool absorption = true;
   double drift_correction_periods = 4.0;
   double gauge_offset = 0.0;     // m: how far in front of the paddle measure_elevation samples

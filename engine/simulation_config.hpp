@@ -61,6 +61,7 @@ struct WavemakerSection {
   Real height_m = 0.1;                // target incident wave height
   std::string order = "first";        // "first" (Biesel) | "second" (Madsen 1971 correction)
   Real ramp_periods = 2.0;            // smooth start over this many periods
+  Real generation_periods = 0.0;      // > 0: stop making waves after this many periods (0: never)
   std::string absorption = "on";      // "on" | "off": active absorption (AWAS-style)
   Real absorption_gauge_offset_m = 0.05;  // where the paddle's own gauge sits, in front of the paddle
   std::string absorption_near_field = "on";  // "on" | "off": take the paddle's near field out of the reading

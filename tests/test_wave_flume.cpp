@@ -42,6 +42,34 @@ TEST_CASE("Piston motion: Biesel stroke, smooth ramp, consistent velocity", "[wa
   REQUIRE(largest == Approx(0.5 * paddle.stroke()).epsilon(1e-4));
 }
 
+TEST_CASE("A wave train: the paddle ramps down after generation_periods and stays still", "[wavemaker]") {
+  PistonSettings s;
+  s.wave = make_linear_wave(1.0, 0.1, 0.4);
+  s.second_order = true;
+  s.ramp_periods = 2.0;
+  s.generation_periods = 5.0;
+  s.absorption = false;
+  PistonWavemaker paddle(s, nullptr);
+  double worst = 0.0, largest_before = 0.0, largest_after = 0.0;
+  for (double t = 0.01; t < 9.0; t += 0.0137) {
+    const double e = 1e-6;
+    const double fd = (paddle.displacement(t + e).x() - paddle.displacement(t - e).x()) / (2 * e);
+    worst = std::max(worst, std::abs(fd - paddle.velocity(t).x()));
+    if (t > 3.0 && t < 4.0) largest_before = std::max(largest_before, std::abs(paddle.displacement(t).x()));
+    if (t >= 7.0) largest_after = std::max(largest_after, std::abs(paddle.displacement(t).x()) +
+                                                             std::abs(paddle.velocity(t).x()));
+  }
+  REQUIRE(worst < 1e-7);  // the ramp down is smooth: velocity is the displacement's derivative
+  REQUIRE(largest_before > 0.45 * paddle.stroke());
+  REQUIRE(largest_after == 0.0);  // still from 5 + 2 periods on
+  REQUIRE(paddle.target_elevation(7.5) == 0.0);  // the absorber then takes all it reads as returning
+  // Without a start ramp the train starts and stops at once.
+  s.ramp_periods = 0.0;
+  PistonWavemaker abrupt(s, nullptr);
+  REQUIRE(abrupt.velocity(4.9).x() != 0.0);
+  REQUIRE(abrupt.velocity(5.1).x() == 0.0);
+}
+
 TEST_CASE("Second-order paddle adds Madsen's second harmonic", "[wavemaker]") {
   PistonSettings s;
   s.wave = make_linear_wave(1.0, 0.1, 0.4);
