@@ -49,6 +49,21 @@ ValidationRow row(const std::string& case_name, const std::string& quantity, dou
   return r;
 }
 
+// A quantity whose theory value is 0 (a loss per metre): the error is |ours| itself.
+ValidationRow zero_row(const std::string& case_name, const std::string& quantity, double ours, double tolerance) {
+  ValidationRow r;
+  r.case_name = case_name;
+  r.quantity = quantity;
+  r.reference = "theory 0";
+  r.theory = 0.0;
+  r.paper = std::nan("");
+  r.ours = ours;
+  r.error = std::abs(ours);
+  r.tolerance = tolerance;
+  r.pass = std::isfinite(ours) && r.error <= tolerance;
+  return r;
+}
+
 const std::vector<double>& column(const ProbeSeries& series, const std::string& name) {
   const auto* c = series.column(name);
   if (!c) throw std::runtime_error("probe column '" + name + "' missing");
@@ -66,17 +81,7 @@ void add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name
   const double distance = config.probes.empty() ? 1.0 : (b.gauge_x[0] - a.gauge_x[0]);
   const double decay = (a.two_gauge.incident_height - b.two_gauge.incident_height) / a.two_gauge.incident_height /
                        distance;
-  ValidationRow d;
-  d.case_name = name;
-  d.quantity = "incident-height decay per metre (A -> B)";
-  d.reference = "theory 0";
-  d.theory = 0.0;
-  d.paper = std::nan("");
-  d.ours = decay;
-  d.error = std::abs(decay);
-  d.tolerance = tol.decay_per_metre;
-  d.pass = std::isfinite(decay) && d.error <= d.tolerance;
-  rows.push_back(d);
+  rows.push_back(zero_row(name, "incident-height decay per metre (A -> B)", decay, tol.decay_per_metre));
   ValidationRow k = row(name, "reflection coefficient K_r (A1-A2)", 1.0, std::nan(""), a.two_gauge.reflection_coefficient,
                         1.0);
   k.pass = true;  // reported, not judged: the solid caisson reflects fully in theory
@@ -214,20 +219,10 @@ std::vector<ValidationRow> validate_progressive_wave(const SimulationConfig& con
     rows.push_back(r);
   }
   if (xs.empty()) throw std::runtime_error(config.case_info.name + ": the progressive-wave case declares no wave gauge");
-  ValidationRow d;
-  d.case_name = name;
   char quantity[96];
   std::snprintf(quantity, sizeof quantity, "wave-height decay per metre (x=%.2f-%.2f m)",
                 *std::min_element(xs.begin(), xs.end()), *std::max_element(xs.begin(), xs.end()));
-  d.quantity = quantity;
-  d.reference = "theory 0";
-  d.theory = 0.0;
-  d.paper = std::nan("");
-  d.ours = height_decay_per_metre(xs, heights);
-  d.error = std::abs(d.ours);
-  d.tolerance = tol.progressive_decay_per_metre;
-  d.pass = std::isfinite(d.ours) && d.error <= d.tolerance;
-  rows.push_back(d);
+  rows.push_back(zero_row(name, quantity, height_decay_per_metre(xs, heights), tol.progressive_decay_per_metre));
   return rows;
 }
 

@@ -26,7 +26,8 @@ double DelayLine::at(double time) const {
 PistonWavemaker::PistonWavemaker(PistonSettings settings, std::function<double(double)> measure_elevation)
     : settings_(settings),
       measure_elevation_(std::move(measure_elevation)),
-      readings_(settings.gauge_offset > 0.0 ? settings.gauge_offset / settings.wave.phase_speed : 0.0),
+      travel_time_(settings.gauge_offset > 0.0 ? settings.gauge_offset / settings.wave.phase_speed : 0.0),
+      readings_(travel_time_),
       absorption_velocities_(0.25 * settings.wave.period) {
   omega_ = settings_.wave.angular_frequency;
   stroke_ = piston_stroke(settings_.wave);
@@ -35,7 +36,6 @@ PistonWavemaker::PistonWavemaker(PistonSettings settings, std::function<double(d
   // amplitude U m1 / w (m1 = H/S), so a reflected wave eta_R is absorbed by dU = -w eta_R / m1.
   // In shallow water m1 -> kd and the gain becomes sqrt(g/d), the classic AWAS value.
   absorption_gain_ = omega_ / piston_height_to_stroke(settings_.wave.kd());
-  travel_time_ = settings_.gauge_offset > 0.0 ? settings_.gauge_offset / settings_.wave.phase_speed : 0.0;
   if (settings_.absorption && settings_.near_field_correction) {
     const LinearWave& w = settings_.wave;
     const double offset = std::max(0.0, settings_.gauge_offset);
@@ -161,8 +161,7 @@ void PistonWavemaker::advance(Real t) {
   // the reading of tau ago holds the reflected wave at the paddle now plus the outgoing wave of
   // 2 tau ago, which under absorption is the target (linear, design frequency). With the offset
   // read as if it were zero, a 0.05 m offset at kd = 2.5 sends back 16 % of the returning wave.
-  if (!std::isfinite(first_reading_time_)) first_reading_time_ = t;
-  if (t - travel_time_ < first_reading_time_) return;  // no reading old enough yet
+  if (!readings_.holds(t - travel_time_)) return;  // no reading old enough yet
   const double reading = readings_.at(t - travel_time_);
   const double reflected = reading - target_elevation(t - 2.0 * travel_time_);
   // Only the oscillating part is a reflected wave. The mean (the standing wave's set-up at the

@@ -30,7 +30,6 @@ struct PistonSettings {
   bool near_field_correction = true;
 };
 
-// Horizontal paddle motion X(t) = ramp(t) [(S/2) sin wt + S2 sin 2wt] + absorption correction.
 // Mean of a sampled signal over exactly the last `window` seconds (trapezoids, the window's start
 // interpolated); 0 until a whole window is in.
 class RunningMean {
@@ -53,12 +52,15 @@ class DelayLine {
   void add(double time, double value);
   // The value at `time` (linear between samples); NaN before the first sample.
   double at(double time) const;
+  // Whether a sample at or before `time` is held (false until the signal reaches that far back).
+  bool holds(double time) const { return !samples_.empty() && samples_.front().first <= time; }
 
  private:
   double length_;
   std::deque<std::pair<double, double>> samples_;
 };
 
+// Horizontal paddle motion X(t) = ramp(t) [(S/2) sin wt + S2 sin 2wt] + absorption correction.
 class PistonWavemaker : public BodyMotion {
  public:
   // `measure_elevation(paddle_x)` returns the surface elevation now at the paddle's gauge, given
@@ -107,7 +109,6 @@ class PistonWavemaker : public BodyMotion {
   double travel_time_ = 0.0;         // s: gauge offset / phase speed of the design wave
   double near_field_gain_ = 0.0;      // piston_near_field_gain at the gauge, design frequency
   double near_field_gain_second_ = 0.0;  // the same at twice it (the Madsen harmonic's motion)
-  double first_reading_time_ = std::numeric_limits<double>::quiet_NaN();
   DelayLine readings_;                // near-field-free gauge elevation over the last travel time
   DelayLine absorption_velocities_;   // the correction's absorbing part over the last quarter period
   RunningMean reflected_mean_;        // one-period mean of the reflected-wave estimate

@@ -138,10 +138,9 @@ std::vector<double> sample_wavemaker(const Simulation& simulation) {
   const auto* piston = dynamic_cast<const PistonWavemaker*>(simulation.body_motion(1));
   if (!piston) return std::vector<double>(wavemaker_columns(simulation.config()).size(), nan);
   const double t = simulation.time();
-  return {piston->displacement(t).x(),      piston->velocity(t).x(),        piston->correction_displacement(),
-          piston->correction_velocity(),    piston->absorption_reading(),   piston->near_field_estimate(),
-          piston->reflected_estimate(),
-          piston->reflected_mean()};
+  return {piston->displacement(t).x(),   piston->velocity(t).x(),       piston->correction_displacement(),
+          piston->correction_velocity(), piston->absorption_reading(),  piston->near_field_estimate(),
+          piston->reflected_estimate(),  piston->reflected_mean()};
 }
 
 }  // namespace flumelab

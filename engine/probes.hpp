@@ -49,8 +49,8 @@ class ProbeTable {
 // The piston paddle's record, one row per output (no columns unless wavemaker.type = "piston"):
 // paddle position and velocity, the absorption correction (position and velocity), and the
 // absorber's last update: its gauge reading, the paddle's near field modelled there, the
-// reflected-wave estimate (near-field-free reading less target)
-// and that estimate's two-period mean, which the correction leaves out.
+// reflected-wave estimate (near-field-free reading less target) and that estimate's two-period
+// mean, which the correction leaves out.
 std::vector<ProbeColumn> wavemaker_columns(const SimulationConfig& config);
 std::vector<double> sample_wavemaker(const Simulation& simulation);
 

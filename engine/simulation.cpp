@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <variant>
 
 namespace flumelab {
@@ -118,7 +119,7 @@ void Simulation::set_body_motion(int body, std::unique_ptr<BodyMotion> motion) {
 }
 
 BodyMotion* Simulation::body_motion(int body) {
-  return body > 0 && body < static_cast<int>(motions_.size()) ? motions_[body].get() : nullptr;
+  return const_cast<BodyMotion*>(std::as_const(*this).body_motion(body));
 }
 
 const BodyMotion* Simulation::body_motion(int body) const {
