@@ -2,6 +2,7 @@
 // 0 success, 1 a failed run (instability, I/O, failed validation), 2 bad input.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace flumelab {
 
@@ -55,6 +56,12 @@ int bench_command(const BenchOptions& options);
 
 struct ValidateOptions {
   bool full = false;
+  // Cases to run: "hydrostatic", "dam-break", "progressive-wave", "standing-wave", "wall-pressure";
+  // empty runs them all.
+  std::vector<std::string> cases;
+  // Measure a finished wave-case run already in its run directory when its preset.toml is exactly
+  // the preset the validation would run, instead of running it again.
+  bool reuse = false;
   std::string work_directory = "runs/validate";  // run directories of the wave cases
   bool json = false;
   bool quiet = false;

@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   validate_cmd->add_flag("--quiet", validate.quiet, "no progress lines");
   validate_cmd->add_option("--threads", validate.threads, "OpenMP threads (default: all cores)");
   validate_cmd->add_option("--out", validate.work_directory, "directory for the wave cases' run directories");
+  validate_cmd->add_option("--case", validate.cases, "run only these cases (repeatable; default: all)")
+      ->check(CLI::IsMember({"hydrostatic", "dam-break", "progressive-wave", "standing-wave", "wall-pressure"}));
+  validate_cmd->add_flag("--reuse", validate.reuse,
+                         "measure finished wave-case runs already in --out whose preset.toml matches, without rerunning");
 
   flumelab::AnalyzeOptions analyze;
   auto* analyze_cmd = app.add_subcommand("analyze", "reflection analysis (H_I, H_R, K_r) of a finished run");

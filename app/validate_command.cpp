@@ -6,7 +6,9 @@
 
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <iostream>
 
 namespace flumelab {
@@ -27,40 +29,49 @@ void write_plots(const std::string& run_directory, bool json) {
 
 int validate_command(const ValidateOptions& options) {
   apply_thread_count(options.threads);
+  auto wanted = [&](const std::string& name) {
+    return options.cases.empty() || std::find(options.cases.begin(), options.cases.end(), name) != options.cases.end();
+  };
   const std::string dir = preset_directory();
   std::vector<ValidationRow> rows;
   try {
-    for (const char* scheme : {"riemann", "delta-sph"}) {
-      SimulationConfig hydrostatic = load_preset(dir + "/hydrostatic.toml");
-      hydrostatic.sph.scheme = scheme;
-      if (!options.full) hydrostatic.sph.dp_m = 0.02;
-      auto r = validate_hydrostatic(hydrostatic, options.quiet || options.json);
+    if (wanted("hydrostatic")) {
+      for (const char* scheme : {"riemann", "delta-sph"}) {
+        SimulationConfig hydrostatic = load_preset(dir + "/hydrostatic.toml");
+        hydrostatic.sph.scheme = scheme;
+        if (!options.full) hydrostatic.sph.dp_m = 0.02;
+        const auto r = validate_hydrostatic(hydrostatic, options.quiet || options.json);
+        rows.insert(rows.end(), r.begin(), r.end());
+      }
+    }
+    if (wanted("dam-break")) {
+      SimulationConfig dambreak = load_preset(dir + "/dambreak.toml");
+      if (!options.full) dambreak.sph.dp_m = dambreak.water.column_width_m / 25.0;
+      const auto r = validate_dambreak(dambreak, options.quiet || options.json);
       rows.insert(rows.end(), r.begin(), r.end());
     }
-    SimulationConfig dambreak = load_preset(dir + "/dambreak.toml");
-    if (!options.full) dambreak.sph.dp_m = dambreak.water.column_width_m / 25.0;
-    auto r = validate_dambreak(dambreak, options.quiet || options.json);
-    rows.insert(rows.end(), r.begin(), r.end());
     // The paper's wave cases at the presets' resolution (dp = 0.01 m, H/dp >= 8); --full halves dp.
     WaveValidationTolerances tolerances;
-    if (options.full) tolerances.pressure = 0.03;
+    if (options.full) {
+      tolerances.pressure = 0.03;
+      tolerances.nonlinear_pressure = 0.03;
+    }
     const bool quiet = options.quiet || options.json;
-    SimulationConfig progressive = load_preset(dir + "/validation-progressive-wave.toml");
-    if (options.full) progressive.sph.dp_m *= 0.5;
-    r = validate_progressive_wave(progressive, options.work_directory + "/validation-progressive-wave", tolerances,
-                                  quiet);
-    rows.insert(rows.end(), r.begin(), r.end());
-    write_plots(options.work_directory + "/validation-progressive-wave", options.json);
-    SimulationConfig standing = load_preset(dir + "/validation-standing-wave.toml");
-    if (options.full) standing.sph.dp_m *= 0.5;
-    r = validate_standing_wave(standing, options.work_directory + "/validation-standing-wave", tolerances, quiet);
-    rows.insert(rows.end(), r.begin(), r.end());
-    write_plots(options.work_directory + "/validation-standing-wave", options.json);
-    SimulationConfig pressure = load_preset(dir + "/validation-wall-pressure.toml");
-    if (options.full) pressure.sph.dp_m *= 0.5;
-    r = validate_wall_pressure(pressure, options.work_directory + "/validation-wall-pressure", tolerances, quiet);
-    rows.insert(rows.end(), r.begin(), r.end());
-    write_plots(options.work_directory + "/validation-wall-pressure", options.json);
+    using Validation = std::vector<ValidationRow> (*)(const SimulationConfig&, const std::string&,
+                                                      const WaveValidationTolerances&, bool, bool);
+    const std::tuple<const char*, const char*, Validation> wave_cases[] = {
+        {"progressive-wave", "validation-progressive-wave", validate_progressive_wave},
+        {"standing-wave", "validation-standing-wave", validate_standing_wave},
+        {"wall-pressure", "validation-wall-pressure", validate_wall_pressure}};
+    for (const auto& [name, preset, validate] : wave_cases) {
+      if (!wanted(name)) continue;
+      SimulationConfig config = load_preset(dir + "/" + preset + ".toml");
+      if (options.full) config.sph.dp_m *= 0.5;
+      const std::string run_directory = options.work_directory + "/" + preset;
+      const auto r = validate(config, run_directory, tolerances, quiet, options.reuse);
+      rows.insert(rows.end(), r.begin(), r.end());
+      write_plots(run_directory, options.json);
+    }
   } catch (const PresetError& e) {
     std::cerr << "flumelab validate: bad preset:\n" << e.what() << "\n";
     return 2;

@@ -10,32 +10,40 @@ struct WaveValidationTolerances {
   double antinode_range = 0.03;       // relative to 2H
   double node_range = 0.15;           // node range / 2H must stay below this
   double incident_height = 0.05;      // relative to H
-  double pressure = 0.06;             // relative to the theory maxima
+  double pressure = 0.06;             // relative to the linear-theory maxima (the paper's target)
+  double nonlinear_pressure = 0.06;   // relative to the fully nonlinear potential-flow maxima
   double decay_per_metre = 0.05;      // relative incident-height loss per metre
   // Progressive wave on a beach: the height loss per metre along the flume. 2 %/m over the 2.5-3.5 m
   // between paddle and structure in the paper's flumes keeps the incident height within the 5 % above.
   double progressive_decay_per_metre = 0.02;
 };
 
-// Runs the case into run_directory (overwritten) and measures it.
+// Runs the case into run_directory (overwritten) and measures it; with `reuse`, a finished run already
+// there whose preset.toml is exactly this case's is measured instead of being run again.
 std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config, const std::string& run_directory,
-                                                  const WaveValidationTolerances& tolerances, bool quiet);
+                                                  const WaveValidationTolerances& tolerances, bool quiet,
+                                                  bool reuse = false);
 std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config, const std::string& run_directory,
-                                                  const WaveValidationTolerances& tolerances, bool quiet);
+                                                  const WaveValidationTolerances& tolerances, bool quiet,
+                                                  bool reuse = false);
 
 // The section 2.2 waves on a beach (passive damping zone, no structure, no absorption): the wave
 // height at every gauge against H, and its loss per metre along the flume (least-squares line
 // through the gauges' heights, relative to the line's value at the first gauge).
 std::vector<ValidationRow> validate_progressive_wave(const SimulationConfig& config, const std::string& run_directory,
-                                                     const WaveValidationTolerances& tolerances, bool quiet);
+                                                     const WaveValidationTolerances& tolerances, bool quiet,
+                                                     bool reuse = false);
 
 // Relative loss per metre of a height H(x): -slope / H_line(x_first) of the least-squares line.
 double height_decay_per_metre(const std::vector<double>& x, const std::vector<double>& height);
 
-// Mean over the whole periods in [start, end] of the per-period range (max - min) or maximum.
+// Mean over the whole periods in [start, end] of the per-period range (max - min).
 double mean_period_range(const std::vector<double>& time, const std::vector<double>& values, double period,
                          double start, double end);
-double mean_period_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
-                           double start, double end);
+// The largest value of the record averaged at equal phase over the whole periods in [start, end]:
+// one value per sampling interval of the period (linear interpolation between samples). A record
+// periodic in `period` gives its own maximum; noise not locked to the period averages out.
+double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
+                              double start, double end);
 
 }  // namespace flumelab

@@ -5,5 +5,6 @@ target_include_directories(flumelab_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(flumelab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(flumelab_engine PRIVATE -Wall -Wextra)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers for Eigen's
-# matrix-vector product (the least-squares fits of the reflection analysis).
-set_source_files_properties(reflection_analysis.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# matrix-vector product (the least-squares fits of the reflection analysis, the dense solves of the
+# nonlinear tank).
+set_source_files_properties(reflection_analysis.cpp nonlinear_standing_wave.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

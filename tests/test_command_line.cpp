@@ -63,6 +63,19 @@ TEST_CASE("Help and argument errors", "[cli]") {
   CHECK(run("run").code == 2);  // PRESET and --out are required
 }
 
+TEST_CASE("validate --case runs only the named cases and refuses unknown names", "[cli]") {
+  const Result bad = run("validate --case beach");
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("wall-pressure") != std::string::npos);  // the allowed names are listed
+  const Result r = run("validate --case hydrostatic --json --threads 1 --out " + scratch("validate_case").string());
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK(r.output.find("\"hydrostatic (riemann)\"") != std::string::npos);
+  CHECK(r.output.find("\"hydrostatic (delta-sph)\"") != std::string::npos);
+  CHECK(r.output.find("dam break") == std::string::npos);
+  CHECK(r.output.find("wall pressure") == std::string::npos);
+}
+
 TEST_CASE("A bad preset exits 2 and names the file and the key", "[cli]") {
   const fs::path dir = scratch("bad");
   std::ofstream(dir / "bad.toml") << "[sph]\nscheme = \"riemann\"\ncoefsound = 500.0\n";

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -55,12 +56,43 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   config.analysis.window_start_s = 9.0;
   config.analysis.window_end_s = 12.0;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
-  // Known deficiency at this resolution (issue 3 stays open on it): the face pressure maxima read
-  // 14-35 % below theory (alpha = 0) while the incident height is within 3 %; 50 % still catches a
-  // missing wave or reflection (the pressure would then be about zero or half).
+  // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
+  // read 16-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
+  // still-water level); 50 % still catches a missing wave. Against the fully nonlinear reference the
+  // same run is measured 3.9 / 3.0 / 6.5 % off at z = 0.4 / 0.2 / 0 m; 15 % tells it from linear
+  // theory's answer at the still-water level (52 % above the reference) and from a missing
+  // reflection (about half).
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
+  tolerances.nonlinear_pressure = 0.15;
   print_and_check(validate_wall_pressure(config, dir.string(), tolerances, true));
+}
+
+TEST_CASE("Phase-averaged maximum: a periodic record's own maximum; noise not locked to the period averages out",
+          "[validation]") {
+  // A wave-pressure-like record: 300 Pa at the wave frequency plus 100 Pa at twice it, sampled every
+  // 0.02 s (50 samples per 1 s period), with and without 40 Pa of 23.7 Hz "acoustic" noise.
+  const double period = 1.0, w = 2.0 * M_PI / period;
+  std::vector<double> time, clean, noisy;
+  for (int n = 0; n <= 700; ++n) {
+    const double t = 0.02 * n;
+    time.push_back(t);
+    clean.push_back(300.0 * std::cos(w * t) + 100.0 * std::cos(2.0 * w * t + 0.3));
+    noisy.push_back(clean.back() + 40.0 * std::sin(2.0 * M_PI * 23.7 * t));
+  }
+  double exact = -1e9;
+  for (int j = 0; j < 50; ++j) exact = std::max(exact, clean[450 + j]);
+  REQUIRE(phase_averaged_maximum(time, clean, period, 9.0, 14.0) == Approx(exact).epsilon(1e-12));
+  const double averaged = phase_averaged_maximum(time, noisy, period, 9.0, 14.0);
+  // The mean of the five periods' own peaks (samples 450-699), which the noise lifts.
+  double per_period = 0.0;
+  for (int p = 0; p < 5; ++p) per_period += *std::max_element(noisy.begin() + 450 + 50 * p, noisy.begin() + 500 + 50 * p) / 5;
+  std::printf("phase-averaged maximum with 40 Pa of noise: %.1f Pa, mean of per-period maxima %.1f Pa (clean %.1f Pa)\n",
+              averaged, per_period, exact);
+  CHECK(std::abs(averaged - exact) < 15.0);   // five periods: the noise falls by about sqrt(5)
+  CHECK(per_period - exact > 15.0);           // each period's peak rides on the noise
+  // A window shorter than one period has no average.
+  REQUIRE(std::isnan(phase_averaged_maximum(time, clean, period, 9.0, 9.5)));
 }
 
 TEST_CASE("Wave-height decay per metre: exact for a straight line, scale-free, zero for a flat one", "[validation]") {
