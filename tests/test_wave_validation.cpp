@@ -68,7 +68,7 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   print_and_check(validate_wall_pressure(config, dir.string(), tolerances, true));
 }
 
-TEST_CASE("Phase-averaged maximum: a periodic record's own maximum; noise not locked to the period averages out",
+TEST_CASE("Phase-averaged maximum: a periodic record's own maximum, and noise not locked to the period averages out",
           "[validation]") {
   // A wave-pressure-like record: 300 Pa at the wave frequency plus 100 Pa at twice it, sampled every
   // 0.02 s (50 samples per 1 s period), with and without 40 Pa of 23.7 Hz "acoustic" noise.
