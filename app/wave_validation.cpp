@@ -118,11 +118,11 @@ double mean_period_range(const std::vector<double>& time, const std::vector<doub
   return mean_over_periods(time, values, period, start, end, [](double lo, double hi) { return hi - lo; });
 }
 
-double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
-                              double start, double end) {
+std::vector<double> phase_averaged_record(const std::vector<double>& time, const std::vector<double>& values,
+                                          double period, double start, double end) {
   const int periods = static_cast<int>(std::floor((end - start) / period + 1e-9));
   const std::size_t n = std::min(time.size(), values.size());
-  if (periods < 1 || n < 2) return std::numeric_limits<double>::quiet_NaN();
+  if (periods < 1 || n < 2) return {};
   const double interval = (time[n - 1] - time[0]) / (n - 1);
   const int phases = std::max(2, static_cast<int>(std::lround(period / interval)));
   // Linear interpolation at t; NaN outside the record.
@@ -135,13 +135,19 @@ double phase_averaged_maximum(const std::vector<double>& time, const std::vector
     const double f = (t - time[k - 1]) / (time[k] - time[k - 1]);
     return (1.0 - f) * values[k - 1] + f * values[k];
   };
-  double best = -std::numeric_limits<double>::infinity();
+  std::vector<double> average(phases, 0.0);
   for (int j = 0; j < phases; ++j) {
-    double sum = 0.0;
-    for (int p = 0; p < periods; ++p) sum += value_at(start + p * period + j * period / phases);
-    best = std::max(best, sum / periods);
+    for (int p = 0; p < periods; ++p) average[j] += value_at(start + p * period + j * period / phases) / periods;
+    if (!std::isfinite(average[j])) return {};
   }
-  return std::isfinite(best) ? best : std::numeric_limits<double>::quiet_NaN();
+  return average;
+}
+
+double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
+                              double start, double end) {
+  const std::vector<double> average = phase_averaged_record(time, values, period, start, end);
+  if (average.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return *std::max_element(average.begin(), average.end());
 }
 
 std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config, const std::string& run_directory,
@@ -244,6 +250,28 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
       r.pass = std::isfinite(ours);
       rows.push_back(r);
     }
+  }
+  // The standing wave the flume made at the face (the gauge nearest to it, within L/20): the
+  // references assume a range of 2H there. Reported, not judged: it tells a pressure error from a
+  // wave-height error.
+  const ProbeSpec* face_gauge = nullptr;
+  for (const auto& probe : config.probes)
+    if (probe.kind == "wave-gauge" && std::abs(probe.x_m - config.water_end_x()) < wave.length / 20.0 &&
+        (!face_gauge || std::abs(probe.x_m - config.water_end_x()) < std::abs(face_gauge->x_m - config.water_end_x())))
+      face_gauge = &probe;
+  if (face_gauge) {
+    const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+    const std::vector<double> average = phase_averaged_record(gauges.columns.at(0),
+                                                              column(gauges, face_gauge->name + "_eta_m"), wave.period,
+                                                              start, end);
+    const double range = average.empty() ? std::nan("")
+                                          : *std::max_element(average.begin(), average.end()) -
+                                                *std::min_element(average.begin(), average.end());
+    ValidationRow r = row(name, "surface range at the face (" + face_gauge->name + ", phase-averaged) / 2H", 1.0,
+                          std::nan(""), range / (2.0 * wave.height), 1.0);
+    r.reference = "theory: full reflection";
+    r.pass = std::isfinite(r.ours);
+    rows.push_back(r);
   }
   add_incident_rows(rows, name, config, run_directory, tol);
   return rows;

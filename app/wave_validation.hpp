@@ -40,9 +40,13 @@ double height_decay_per_metre(const std::vector<double>& x, const std::vector<do
 // Mean over the whole periods in [start, end] of the per-period range (max - min).
 double mean_period_range(const std::vector<double>& time, const std::vector<double>& values, double period,
                          double start, double end);
-// The largest value of the record averaged at equal phase over the whole periods in [start, end]:
-// one value per sampling interval of the period (linear interpolation between samples). A record
-// periodic in `period` gives its own maximum; noise not locked to the period averages out.
+// The record averaged at equal phase over the whole periods in [start, end]: one value per sampling
+// interval of the period (linear interpolation between samples); empty when the window holds no
+// whole period or leaves the record. A record periodic in `period` gives one period of itself;
+// noise not locked to the period averages out.
+std::vector<double> phase_averaged_record(const std::vector<double>& time, const std::vector<double>& values,
+                                          double period, double start, double end);
+// Its largest value (NaN when it is empty).
 double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
                               double start, double end);
 
