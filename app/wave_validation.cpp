@@ -254,10 +254,11 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
   // The standing wave the flume made at the face (the gauge nearest to it, within L/20): the
   // references assume a range of 2H there. Reported, not judged: it tells a pressure error from a
   // wave-height error.
+  auto from_face = [&](const ProbeSpec& probe) { return std::abs(probe.x_m - config.water_end_x()); };
   const ProbeSpec* face_gauge = nullptr;
   for (const auto& probe : config.probes)
-    if (probe.kind == "wave-gauge" && std::abs(probe.x_m - config.water_end_x()) < wave.length / 20.0 &&
-        (!face_gauge || std::abs(probe.x_m - config.water_end_x()) < std::abs(face_gauge->x_m - config.water_end_x())))
+    if (probe.kind == "wave-gauge" && from_face(probe) < wave.length / 20.0 &&
+        (!face_gauge || from_face(probe) < from_face(*face_gauge)))
       face_gauge = &probe;
   if (face_gauge) {
     const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");

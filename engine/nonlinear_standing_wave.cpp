@@ -223,10 +223,8 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   const int right = setup.x_modes;
 
   SurfaceState state;
-  state.elevation = (k * x.x.array()).cos() * setup.initial_elevation;
-  state.potential = ((k * x.x.array()).cos() * (setup.initial_velocity / k) *
-                     (k * (state.elevation.array() + d)).cosh() / std::cosh(k * d))
-                        .matrix();
+  state.elevation = Vector::Zero(x.x.size());
+  state.potential = ((k * x.x.array()).cos() * (setup.initial_velocity / k)).matrix();  // at z' = 0
 
   const double nominal_step = record.linear_period / setup.steps_per_period;
   const int steps_per_sample = std::max(1, static_cast<int>(std::ceil(sample_interval / nominal_step - 1e-9)));
@@ -242,7 +240,6 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   // Records the state; `rates` are its Zakharov rates, with `laplace` still factorised for it.
   auto sample = [&](double time, const SurfaceRates& rates) {
     record.time.push_back(time);
-    record.left_wall_elevation.push_back(state.elevation(0));
     record.right_wall_elevation.push_back(state.elevation(right));
     const double kinetic = 0.5 * rho * x.quadrature.dot(state.potential.cwiseProduct(rates.elevation_rate));
     const double potential = 0.5 * rho * g * x.quadrature.dot(state.elevation.cwiseAbs2());

@@ -24,15 +24,13 @@ namespace flumelab {
 // solve whose surface value is phi~_t - w eta_t.
 //
 // The tank starts like the SPH tank case (case_setup.hpp): flat water with the first sloshing mode's
-// linear velocity field, phi = (u0 / k) cos(k x) cosh(k (z' + d)) / cosh(k d), k = pi / length,
-// and/or a surface displaced as eta = a0 cos(k x) at rest.
+// linear velocity field, phi = (u0 / k) cos(k x) cosh(k (z' + d)) / cosh(k d), k = pi / length.
 struct NonlinearTankSetup {
   double length = 0.73;            // m, wall to wall (the first mode's wavenumber is pi / length)
   double depth = 0.4;              // m, still-water depth
   double gravity = 9.81;           // m/s^2
   double density = 1000.0;         // kg/m^3
   double initial_velocity = 0.0;   // u0, m/s: the SPH tank's water.sloshing_velocity_m_s
-  double initial_elevation = 0.0;  // a0, m: surface displacement at rest
   int x_modes = 32;                // cosine modes 0..x_modes (collocation points per surface)
   int sigma_modes = 16;            // Chebyshev polynomials 0..sigma_modes over the depth
   int steps_per_period = 400;      // Runge-Kutta steps per linear period of the first mode
@@ -41,7 +39,6 @@ struct NonlinearTankSetup {
 struct NonlinearTankRecord {
   std::vector<double> time;                         // s
   std::vector<double> right_wall_elevation;         // m, eta at x = length
-  std::vector<double> left_wall_elevation;          // m, eta at x = 0
   // Wave pressure p - rho g max(0, d - z) at x = length, one series per requested height z above
   // the bed (the SPH validation's definition; zero above the water). Pa.
   std::vector<std::vector<double>> right_wall_pressure;
