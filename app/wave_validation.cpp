@@ -150,6 +150,42 @@ double phase_averaged_maximum(const std::vector<double>& time, const std::vector
   return *std::max_element(average.begin(), average.end());
 }
 
+double harmonic_series_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
+                               double start, double end, int harmonics) {
+  const std::vector<double> average = phase_averaged_record(time, values, period, start, end);
+  const int phases = static_cast<int>(average.size());
+  if (phases == 0 || harmonics < 1) return std::numeric_limits<double>::quiet_NaN();
+  const int kept = std::min(harmonics, (phases - 1) / 2);
+  std::vector<double> cosine(kept + 1, 0.0), sine(kept + 1, 0.0);
+  for (int n = 0; n <= kept; ++n)
+    for (int j = 0; j < phases; ++j) {
+      const double angle = 2.0 * M_PI * n * j / phases;
+      cosine[n] += average[j] * std::cos(angle) * (n == 0 ? 1.0 : 2.0) / phases;
+      sine[n] += average[j] * std::sin(angle) * 2.0 / phases;
+    }
+  auto series = [&](double phase) {  // phase in [0, 1) of the period
+    double value = cosine[0];
+    for (int n = 1; n <= kept; ++n)
+      value += cosine[n] * std::cos(2.0 * M_PI * n * phase) + sine[n] * std::sin(2.0 * M_PI * n * phase);
+    return value;
+  };
+  // The grid's largest point, then the vertex of the parabola through it and its neighbours.
+  const int points = 16 * phases;
+  int best = 0;
+  for (int j = 1; j < points; ++j)
+    if (series(static_cast<double>(j) / points) > series(static_cast<double>(best) / points)) best = j;
+  const double step = 1.0 / points, centre = best * step;
+  const double left = series(centre - step), middle = series(centre), right = series(centre + step);
+  const double curvature = left - 2.0 * middle + right;
+  const double offset = curvature < 0.0 ? 0.5 * (left - right) / curvature : 0.0;
+  return std::max(middle, series(centre + offset * step));
+}
+
+int acoustic_free_harmonics(double sound_speed, double depth, double period) {
+  const double lowest_acoustic = sound_speed / (4.0 * depth);  // Hz: quarter-wave mode, rigid bed, free surface
+  return std::max(3, static_cast<int>(std::floor(0.5 * lowest_acoustic * period + 1e-9)));
+}
+
 std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tol, bool quiet, bool reuse) {
   run_or_reuse(config, run_directory, quiet, reuse);
@@ -208,10 +244,13 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
     std::vector<double> dynamic = column(pressure, probe.name + "_p_Pa");
     const double hydrostatic = rho0 * g * std::max(0.0, d - probe.z_m);
     for (double& p : dynamic) p -= hydrostatic;
-    // The largest value of the phase-averaged record: the acoustic noise of weakly compressible SPH
-    // (tens of Pa at 25 Hz and above, not locked to the wave) averages out instead of adding to each
-    // period's peak.
-    const double ours = phase_averaged_maximum(time, dynamic, wave.period, start, end) / 1000.0;
+    // The largest value of the phase-averaged record's Fourier series up to the harmonics an octave
+    // below the water column's lowest acoustic mode. Weakly compressible SPH rings in that mode
+    // (c0 / 4d = 12.4 Hz here, 15 Pa at the bed at dp = 0.01 m) and the noise at higher frequencies
+    // adds to each period's peak; phase averaging over five periods removes the unlocked noise
+    // but not a mode this close to a harmonic of the wave.
+    const int harmonics = acoustic_free_harmonics(config.sound_speed(), d, wave.period);
+    const double ours = harmonic_series_maximum(time, dynamic, wave.period, start, end, harmonics) / 1000.0;
     const double theory = standing_wave_pressure_amplitude(wave, probe.z_m - d, rho0) / 1000.0;
     double paper_value = std::nan("");
     for (const auto& [z, v] : paper)

@@ -49,5 +49,15 @@ std::vector<double> phase_averaged_record(const std::vector<double>& time, const
 // Its largest value (NaN when it is empty).
 double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
                               double start, double end);
+// The largest value of the phase-averaged record's Fourier series kept to its mean and harmonics
+// 1..harmonics (evaluated on a grid 16 times finer than the record's): the wave's own pressure
+// without the acoustic modes of weakly compressible SPH, which stand still in the water column and so
+// are not averaged out over a few periods. NaN when the record is empty or harmonics < 1.
+double harmonic_series_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
+                               double start, double end, int harmonics);
+// The harmonics of the wave period kept by harmonic_series_maximum: those at most half the water
+// column's lowest acoustic frequency c0 / (4 d), at least 3 (12.4 / 2 -> 6 for the 2.3 case at the
+// presets' c0 = 10 sqrt(g d)).
+int acoustic_free_harmonics(double sound_speed, double depth, double period);
 
 }  // namespace flumelab

@@ -57,9 +57,9 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   config.analysis.window_end_s = 12.0;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
   // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
-  // read 16-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
+  // read 24-37 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
   // still-water level); 50 % still catches a missing wave. Against the fully nonlinear reference the
-  // same run is measured 3.9 / 3.0 / 6.5 % off at z = 0.4 / 0.2 / 0 m; 15 % tells it from linear
+  // same run is measured +2.1 / -7.0 / -4.4 % off at z = 0.4 / 0.2 / 0 m; 15 % tells it from linear
   // theory's answer at the still-water level (52 % above the reference) and from a missing
   // reflection (about half).
   WaveValidationTolerances tolerances = coarse_tolerances();
@@ -93,6 +93,39 @@ TEST_CASE("Phase-averaged maximum: a periodic record's own maximum, and noise no
   CHECK(per_period - exact > 15.0);           // each period's peak rides on the noise
   // A window shorter than one period has no average.
   REQUIRE(std::isnan(phase_averaged_maximum(time, clean, period, 9.0, 9.5)));
+}
+
+TEST_CASE("Harmonic-series maximum: a wave record's own peak, without an acoustic ring locked to the wave period",
+          "[validation]") {
+  // Wave pressure with three harmonics, sampled every 0.02 s, plus what weakly compressible SPH adds
+  // at the bed: the water column's quarter-wave mode (c0 / 4d = 12.4 Hz for c0 = 10 sqrt(g d), d =
+  // 0.4 m), rung anew each period by the wave and so locked to it; phase averaging keeps all of it.
+  const double period = 1.0, w = 2.0 * M_PI / period;
+  auto wave = [&](double t) {
+    return 300.0 * std::cos(w * t) - 180.0 * std::cos(2.0 * w * t) + 25.0 * std::cos(3.0 * w * t + 0.2);
+  };
+  std::vector<double> time, clean, ringing;
+  for (int n = 0; n <= 700; ++n) {
+    const double t = 0.02 * n, tau = std::fmod(t, period);
+    time.push_back(t);
+    clean.push_back(wave(t));
+    ringing.push_back(clean.back() + 30.0 * std::exp(-tau / 0.3) * std::sin(2.0 * M_PI * 12.4 * tau));
+  }
+  double exact = -1e9;  // the continuous record's peak (between samples)
+  for (int j = 0; j < 100000; ++j) exact = std::max(exact, wave(period * j / 100000.0));
+  const int harmonics = acoustic_free_harmonics(10.0 * std::sqrt(9.81 * 0.4), 0.4, period);
+  REQUIRE(harmonics == 6);
+  REQUIRE(acoustic_free_harmonics(5.0 * std::sqrt(9.81 * 2.0), 2.0, period) == 3);  // never fewer than 3
+  const double series_clean = harmonic_series_maximum(time, clean, period, 9.0, 14.0, harmonics);
+  const double series_ringing = harmonic_series_maximum(time, ringing, period, 9.0, 14.0, harmonics);
+  const double averaged_ringing = phase_averaged_maximum(time, ringing, period, 9.0, 14.0);
+  std::printf("peak %.2f Pa: harmonic series %.2f (clean), %.2f (with the locked 12.4 Hz ring); phase-averaged %.2f\n",
+              exact, series_clean, series_ringing, averaged_ringing);
+  REQUIRE(series_clean == Approx(exact).epsilon(1e-9));  // a record inside the kept band is its own series
+  CHECK(std::abs(series_ringing - exact) < 3.0);
+  CHECK(averaged_ringing - exact > 10.0);  // the ring survives phase averaging
+  REQUIRE(std::isnan(harmonic_series_maximum(time, clean, period, 9.0, 9.5, harmonics)));
+  REQUIRE(std::isnan(harmonic_series_maximum(time, clean, period, 9.0, 14.0, 0)));
 }
 
 TEST_CASE("Wave-height decay per metre: exact for a straight line, scale-free, zero for a flat one", "[validation]") {
