@@ -1,11 +1,12 @@
 // `flumelab plot RUN_DIR`: RUN_DIR/plots/ with a chart per probe (wave gauges: elevation; pressure
 // probes: pressure in kPa) and the linear standing-wave theory where the run's preset has a piston
-// wavemaker and a solid caisson.
+// wavemaker and a solid caisson; pressure charts also get the fully nonlinear maximum.
 #include "app/commands.hpp"
 #include "app/preset_file.hpp"
 #include "app/probe_series.hpp"
 
 #include "engine/linear_wave_theory.hpp"
+#include "engine/nonlinear_standing_wave.hpp"
 
 #include "render/chart_plot.hpp"
 
@@ -85,6 +86,20 @@ ChartSeries constant(const std::string& name, const std::vector<double>& time, d
   return s;
 }
 
+// The fully nonlinear maximum wave pressure (engine/nonlinear_standing_wave) at the heights of the
+// run's pressure probes, for the standing wave of range 2H and period T; empty with a warning when the
+// tank cannot be tuned to that wave (too steep: it breaks).
+std::vector<double> nonlinear_maxima(const SimulationConfig& config, const LinearWave& wave,
+                                     const std::vector<double>& heights) {
+  if (heights.empty()) return {};
+  try {
+    return nonlinear_standing_wave_wall_pressure(wave, heights, config.physics.rest_density_kg_m3).maximum_wave_pressure;
+  } catch (const std::exception& e) {
+    std::cerr << "flumelab plot: warning: no fully nonlinear pressure drawn: " << e.what() << "\n";
+    return {};
+  }
+}
+
 std::string case_prefix(const std::optional<SimulationConfig>& config) {
   return config ? config->case_info.name + ": " : std::string();
 }
@@ -151,6 +166,18 @@ int plot_command(const PlotOptions& options) {
     if (fs::is_regular_file(pressure_path)) {
       const ProbeSeries pressure = read_probe_csv(pressure_path.string());
       const std::vector<double>& time = pressure.columns.at(0);
+      // One nonlinear tank for all probes (about 40 s): their heights, in the order of the columns.
+      std::vector<double> heights;
+      for (std::size_t k = 1; k < pressure.names.size(); ++k) {
+        const std::string& column = pressure.names[k];
+        const std::string name = ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;
+        const ProbeSpec* probe = find_probe(config, name, "pressure");
+        if (wave && probe && probe->z_m >= 0.0) heights.push_back(probe->z_m);
+      }
+      if (wave && !heights.empty() && !options.quiet)
+        std::fprintf(stderr, "flumelab plot: the fully nonlinear wall pressure for the pressure charts (about 40 s)\n");
+      const std::vector<double> nonlinear = wave ? nonlinear_maxima(*config, *wave, heights) : std::vector<double>{};
+      std::size_t next_height = 0;
       for (std::size_t k = 1; k < pressure.names.size(); ++k) {
         const std::string& column = pressure.names[k];
         const std::string name = ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;
@@ -164,8 +191,14 @@ int plot_command(const PlotOptions& options) {
           chart.title += ", x = " + format_value(probe->x_m) + " m, z = " + format_value(probe->z_m) + " m";
           if (wave && probe->z_m >= 0.0) {
             const double maximum = standing_wave_pressure_amplitude(*wave, probe->z_m - d, rho) + hydrostatic;
-            series.push_back(constant("theory max = " + format_value(maximum / 1000.0) + " kPa", time,
+            series.push_back(constant("linear theory max = " + format_value(maximum / 1000.0) + " kPa", time,
                                       maximum / 1000.0, 1));
+            if (next_height < nonlinear.size()) {
+              const double exact = nonlinear[next_height] + hydrostatic;
+              series.push_back(constant("fully nonlinear max = " + format_value(exact / 1000.0) + " kPa", time,
+                                        exact / 1000.0, 2));
+            }
+            ++next_height;
           }
           series.push_back(constant("hydrostatic", time, hydrostatic / 1000.0, 7));
         }

@@ -312,7 +312,7 @@ TEST_CASE("flumelab run writes VTU by default, --no-vtu leaves it out, --render 
   CHECK(!fs::exists(dir / "default" / "run.pvd"));
 }
 
-TEST_CASE("flumelab plot charts every probe against linear standing-wave theory", "[frames]") {
+TEST_CASE("flumelab plot charts every probe against standing-wave theory, linear and fully nonlinear", "[frames]") {
   const fs::path dir = scratch("plot");
   SimulationConfig config = load_preset(preset_directory() + "/validation-wall-pressure.toml");
   config.sph.dp_m = 0.05;
@@ -326,6 +326,7 @@ TEST_CASE("flumelab plot charts every probe against linear standing-wave theory"
   int gauges = 0, pressures = 0;
   const RgbPixel sph = to_pixel(chart_palette_colour(0));
   const RgbPixel theory = to_pixel(chart_palette_colour(1));
+  const RgbPixel nonlinear = to_pixel(chart_palette_colour(2));
   for (const ProbeSpec& probe : config.probes) {
     if (probe.kind != "wave-gauge" && probe.kind != "pressure") continue;
     const fs::path path =
@@ -337,6 +338,8 @@ TEST_CASE("flumelab plot charts every probe against linear standing-wave theory"
     CHECK(chart.height == 450);
     CHECK(pixels_near(chart, sph, 40) > 100);     // the SPH series
     CHECK(pixels_near(chart, theory, 40) > 100);  // the dashed theory lines (envelope or maximum)
+    // Pressure charts also carry the fully nonlinear maximum (engine/nonlinear_standing_wave).
+    if (probe.kind == "pressure") CHECK(pixels_near(chart, nonlinear, 40) > 100);
     (probe.kind == "pressure" ? pressures : gauges)++;
   }
   CHECK(gauges >= 2);
