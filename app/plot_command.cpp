@@ -5,6 +5,7 @@
 #include "app/preset_file.hpp"
 #include "app/probe_series.hpp"
 
+#include "engine/case_setup.hpp"
 #include "engine/linear_wave_theory.hpp"
 #include "engine/nonlinear_standing_wave.hpp"
 
@@ -185,9 +186,10 @@ int plot_command(const PlotOptions& options) {
         chart.title = case_prefix(config) + "pressure probe " + name;
         chart.y_title = "p (kPa)";
         if (const ProbeSpec* probe = find_probe(config, name, "pressure")) {
-          const double rho = config->physics.rest_density_kg_m3, g = config->physics.gravity_m_s2;
-          const double d = config->water.depth_m;
-          const double hydrostatic = rho * g * std::max(0.0, d - probe->z_m);
+          const double rho = config->physics.rest_density_kg_m3, d = config->water.depth_m;
+          // The model's still water at the probe (what it reads before the waves come; the zero of
+          // validate's wave pressure).
+          const double hydrostatic = still_water_pressure(*config, probe->z_m);
           chart.title += ", x = " + format_value(probe->x_m) + " m, z = " + format_value(probe->z_m) + " m";
           if (wave && probe->z_m >= 0.0) {
             const double maximum = standing_wave_pressure_amplitude(*wave, probe->z_m - d, rho) + hydrostatic;
@@ -200,7 +202,7 @@ int plot_command(const PlotOptions& options) {
             }
             ++next_height;
           }
-          series.push_back(constant("hydrostatic", time, hydrostatic / 1000.0, 7));
+          series.push_back(constant("still water", time, hydrostatic / 1000.0, 7));
         }
         const fs::path path = plots / ("pressure_" + file_safe(name) + ".png");
         write_chart_png(series, chart, path.string());

@@ -6,6 +6,7 @@
 #include "app/probe_series.hpp"
 #include "app/reflection_report.hpp"
 
+#include "engine/case_setup.hpp"
 #include "engine/goda_wave_pressure.hpp"
 #include "engine/linear_wave_theory.hpp"
 #include "engine/nonlinear_standing_wave.hpp"
@@ -225,7 +226,7 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
   const auto& time = pressure.columns.at(0);
   const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m,
                                            config.physics.gravity_m_s2);
-  const double rho0 = config.physics.rest_density_kg_m3, g = config.physics.gravity_m_s2, d = config.water.depth_m;
+  const double rho0 = config.physics.rest_density_kg_m3, d = config.water.depth_m;
   const double start = config.analysis.window_start_s, end = config.analysis.window_end_s;
   const std::string name = "wall pressure (paper 2.3)";
   const std::vector<std::pair<double, double>> paper = {{0.4, 0.94}, {0.2, 0.44}, {0.0, 0.31}};
@@ -240,9 +241,12 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
   std::vector<ValidationRow> rows;
   for (std::size_t m = 0; m < pressure_probes.size(); ++m) {
     const ProbeSpec& probe = pressure_probes[m];
-    // Wave pressure: the probe's pressure less the hydrostatic pressure of still water.
+    // Wave pressure: the probe's pressure less that of the model's still water at its height (as a
+    // laboratory transducer is zeroed in still water). The weakly compressible column is 2 mm short
+    // of d, so its still pressure is 15 Pa under rho0 g (d - z) at z = 0.2 m (equal at the bed, zero
+    // at the still-water level); with rho0 g (d - z) that 15 Pa would count as wave pressure.
     std::vector<double> dynamic = column(pressure, probe.name + "_p_Pa");
-    const double hydrostatic = rho0 * g * std::max(0.0, d - probe.z_m);
+    const double hydrostatic = still_water_pressure(config, probe.z_m);
     for (double& p : dynamic) p -= hydrostatic;
     // The largest value of the phase-averaged record's Fourier series up to the harmonics an octave
     // below the water column's lowest acoustic mode. Weakly compressible SPH rings in that mode

@@ -49,6 +49,24 @@ int boundary_layer_count(const SimulationConfig& config) {
   return static_cast<int>(std::ceil(2.0 * config.sph.coefh - 1e-9));
 }
 
+double still_water_pressure(const SimulationConfig& config, double z) {
+  const double rho0 = config.physics.rest_density_kg_m3, g = config.physics.gravity_m_s2;
+  const TaitEquationOfState eos{rho0, config.sound_speed()};
+  double pressure = rho0 * g * config.water.depth_m;
+  if (z <= 0.0) return pressure;
+  // Classical Runge-Kutta up the column; the integrand is smooth, 400 steps are exact to rounding.
+  const int steps = 400;
+  const double h = z / steps;
+  auto slope = [&](double p) { return -g * eos.density(std::max(p, 0.0)); };
+  for (int n = 0; n < steps; ++n) {
+    const double k1 = slope(pressure), k2 = slope(pressure + 0.5 * h * k1), k3 = slope(pressure + 0.5 * h * k2),
+                 k4 = slope(pressure + h * k3);
+    pressure += h * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+    if (pressure <= 0.0) return 0.0;  // above the surface
+  }
+  return pressure;
+}
+
 CaseParticles build_tank_case(const SimulationConfig& config) {
   CaseParticles out;
   ParticleFields& p = out.particles;

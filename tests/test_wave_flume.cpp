@@ -317,10 +317,28 @@ TEST_CASE("Probes on still water: gauge at zero, hydrostatic wall pressure, zero
   for (double z : {0.0, 0.1, 0.2, 0.3}) {
     const double p = interpolate_pressure(simulation, Vec(face, z));
     const double theory = rho_g * (config.water.depth_m - z);
-    std::printf("still water: face pressure z = %.1f m: %.1f Pa, hydrostatic %.1f Pa (%.2f %%)\n", z, p, theory,
-                100.0 * (p - theory) / theory);
+    // The weakly compressible column's own still pressure: at most a few Pa from the probe's reading,
+    // against 15 Pa at z = 0.2 m for rho0 g (d - z).
+    const double still = still_water_pressure(config, z);
+    std::printf("still water: face pressure z = %.1f m: %.2f Pa, model's still water %.2f Pa (%+.2f Pa), "
+                "rho0 g (d - z) %.1f Pa (%+.2f Pa)\n", z, p, still, p - still, theory, p - theory);
     REQUIRE(p == Approx(theory).epsilon(0.02));
+    CHECK(std::abs(p - still) < 3.0);
   }
+  // Exact values: the bed carries the whole weight. Above z the column is lighter by rho0 g times the
+  // compression below z, integral of (rho / rho0 - 1) = e - 3 e^2 (Tait, gamma = 7) with
+  // e = g (d - z') / c0^2: rho0 g [g (d z - z^2 / 2) / c0^2 - g^2 (d^3 - (d - z)^3) / c0^4]
+  // (the next terms, e^3 and the lighter column's own smaller e, are 0.05 Pa here).
+  // The column ends g d^2 / (2 c0^2) below d.
+  const double c0 = config.sound_speed(), d = config.water.depth_m, g = config.physics.gravity_m_s2;
+  REQUIRE(still_water_pressure(config, 0.0) == Approx(rho_g * d).epsilon(1e-14));
+  const double z = 0.2, c2 = c0 * c0;
+  const double series = rho_g * (d - z) - rho_g * (g * (d * z - 0.5 * z * z) / c2 -
+                                                   g * g * (d * d * d - (d - z) * (d - z) * (d - z)) / (c2 * c2));
+  std::printf("still water at z = 0.2 m: %.4f Pa, second-order series %.4f Pa\n", still_water_pressure(config, z), series);
+  REQUIRE(still_water_pressure(config, z) == Approx(series).margin(0.1));
+  REQUIRE(still_water_pressure(config, d - 0.5 * g * d * d / (c0 * c0) + 1e-4) == 0.0);
+  REQUIRE(still_water_pressure(config, d - 0.5 * g * d * d / (c0 * c0) - 1e-3) > 0.0);
   REQUIRE(interpolate_pressure(simulation, Vec(face, 0.55)) == 0.0);  // dry
   REQUIRE(interpolate_velocity(simulation, Vec(0.5, 0.2)).norm() == Approx(0.0).margin(1e-12));
 }

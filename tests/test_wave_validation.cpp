@@ -57,14 +57,14 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   config.analysis.window_end_s = 12.0;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
   // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
-  // read 24-37 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
+  // read 24-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
   // still-water level); 50 % still catches a missing wave. Against the fully nonlinear reference the
-  // same run is measured +2.1 / -7.0 / -4.4 % off at z = 0.4 / 0.2 / 0 m; 15 % tells it from linear
+  // same run is measured +2.1 / -2.5 / -4.4 % off at z = 0.4 / 0.2 / 0 m; 10 % tells it from linear
   // theory's answer at the still-water level (52 % above the reference) and from a missing
   // reflection (about half).
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
-  tolerances.nonlinear_pressure = 0.15;
+  tolerances.nonlinear_pressure = 0.10;
   print_and_check(validate_wall_pressure(config, dir.string(), tolerances, true));
 }
 
