@@ -189,20 +189,20 @@ int plot_command(const PlotOptions& options) {
           const double rho = config->physics.rest_density_kg_m3, d = config->water.depth_m;
           // The model's still water at the probe (what it reads before the waves come; the zero of
           // validate's wave pressure).
-          const double hydrostatic = still_water_pressure(*config, probe->z_m);
+          const double still_water = still_water_pressure(*config, probe->z_m);
           chart.title += ", x = " + format_value(probe->x_m) + " m, z = " + format_value(probe->z_m) + " m";
           if (wave && probe->z_m >= 0.0) {
-            const double maximum = standing_wave_pressure_amplitude(*wave, probe->z_m - d, rho) + hydrostatic;
+            const double maximum = standing_wave_pressure_amplitude(*wave, probe->z_m - d, rho) + still_water;
             series.push_back(constant("linear theory max = " + format_value(maximum / 1000.0) + " kPa", time,
                                       maximum / 1000.0, 1));
             if (next_height < nonlinear.size()) {
-              const double exact = nonlinear[next_height] + hydrostatic;
+              const double exact = nonlinear[next_height] + still_water;
               series.push_back(constant("fully nonlinear max = " + format_value(exact / 1000.0) + " kPa", time,
                                         exact / 1000.0, 2));
             }
             ++next_height;
           }
-          series.push_back(constant("still water", time, hydrostatic / 1000.0, 7));
+          series.push_back(constant("still water", time, still_water / 1000.0, 7));
         }
         const fs::path path = plots / ("pressure_" + file_safe(name) + ".png");
         write_chart_png(series, chart, path.string());

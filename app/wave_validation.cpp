@@ -2,6 +2,7 @@
 #include "app/wave_validation.hpp"
 
 #include "app/case_runner.hpp"
+#include "app/commands.hpp"
 #include "app/preset_file.hpp"
 #include "app/probe_series.hpp"
 #include "app/reflection_report.hpp"
@@ -55,7 +56,7 @@ void run_or_reuse(const SimulationConfig& config, const std::string& run_directo
       return;
     }
   }
-  run_case(config, run_directory, quiet, true, 0);
+  run_case(config, run_directory, quiet, true, apply_thread_count(0));  // the threads validate runs on
 }
 
 ValidationRow row(const std::string& case_name, const std::string& quantity, double theory, double paper, double ours,
@@ -246,8 +247,8 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
     // of d, so its still pressure is 15 Pa under rho0 g (d - z) at z = 0.2 m (equal at the bed, zero
     // at the still-water level); with rho0 g (d - z) that 15 Pa would count as wave pressure.
     std::vector<double> dynamic = column(pressure, probe.name + "_p_Pa");
-    const double hydrostatic = still_water_pressure(config, probe.z_m);
-    for (double& p : dynamic) p -= hydrostatic;
+    const double still_water = still_water_pressure(config, probe.z_m);
+    for (double& p : dynamic) p -= still_water;
     // The largest value of the phase-averaged record's Fourier series up to the harmonics an octave
     // below the water column's lowest acoustic mode. Weakly compressible SPH rings in that mode
     // (c0 / 4d = 12.4 Hz here, 15 Pa at the bed at dp = 0.01 m) and the noise at higher frequencies

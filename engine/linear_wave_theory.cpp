@@ -175,6 +175,14 @@ StandingWaveSecondOrder standing_wave_second_order(const LinearWave& wave) {
   return terms;
 }
 
+double standing_wave_node_second_harmonic(const LinearWave& wave) {
+  const StandingWaveSecondOrder terms = standing_wave_second_order(wave);
+  const double w = wave.angular_frequency, g = wave.gravity, k = wave.wavenumber, kd = wave.kd();
+  const double slope_velocity = wave.height * g * k / w;  // |phi1_x| at the surface of a node
+  return std::abs(2.0 * w * (terms.uniform - terms.spatial * std::cosh(2.0 * kd)) -
+                  0.25 * slope_velocity * slope_velocity) / g;
+}
+
 WallPressureSecondOrder standing_wave_wall_pressure_second_order(const LinearWave& wave, double z_from_still_water,
                                                                  double density) {
   require_positive(density, "density");

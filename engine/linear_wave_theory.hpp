@@ -127,6 +127,13 @@ struct WallPressureSecondOrder {
 WallPressureSecondOrder standing_wave_wall_pressure_second_order(const LinearWave& wave, double z_from_still_water,
                                                                  double density = 1000.0);
 
+// Amplitude (m) of the surface's double-frequency oscillation at a node of the second-order standing
+// wave (cos kx = 0), where the linear surface is still: eta2 = -(1/g) [phi2_t + phi1_x^2 / 2] there,
+// so |2 w (uniform - spatial cosh 2kd) - (H g k / w)^2 / 4| / g; the deep-water limit is k H^2 / 4
+// (Penney & Price's eta2 = (k H^2 / 2) cos 2kx cos^2 wt). 10.7 mm for the section-2.2 wave, where the
+// fully nonlinear standing wave has 6.6 mm: at k H = 0.51 the expansion overestimates it.
+double standing_wave_node_second_harmonic(const LinearWave& wave);
+
 // ---- Breaking limit ----------------------------------------------------------------------------
 // Miche (1944): H_max = 0.142 L tanh(kd) (-> 0.142 L0 in deep water, -> 0.89 d in shallow water).
 double miche_breaking_height(double period, double depth, double gravity = 9.81);

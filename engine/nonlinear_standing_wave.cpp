@@ -25,6 +25,20 @@ struct CosineGrid {
   Matrix filter;             // values -> values with the highest modes damped
   Vector quadrature;         // trapezoid weights: exact for the cosine series up to mode 2N - 1
 
+  // The cosine series through the point values, at x = length / 2: sum_m c_m cos(m pi / 2).
+  double value_at_centre(const Vector& values) const {
+    const int n = static_cast<int>(values.size()) - 1;
+    if (n % 2 == 0) return values(n / 2);
+    double sum = 0.0;
+    for (int m = 0; m <= n; m += 2) {
+      const double eps = (m == 0 || m == n) ? 1.0 : 2.0;
+      double coefficient = 0.0;
+      for (int i = 0; i <= n; ++i) coefficient += ((i == 0 || i == n) ? 0.5 : 1.0) * values(i) * std::cos(pi * m * i / n);
+      sum += eps / n * coefficient * ((m / 2) % 2 == 0 ? 1.0 : -1.0);
+    }
+    return sum;
+  }
+
   CosineGrid(int n, double length) {
     x.resize(n + 1);
     for (int i = 0; i <= n; ++i) x(i) = length * i / n;
@@ -241,6 +255,7 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   auto sample = [&](double time, const SurfaceRates& rates) {
     record.time.push_back(time);
     record.right_wall_elevation.push_back(state.elevation(right));
+    record.centre_elevation.push_back(x.value_at_centre(state.elevation));
     const double kinetic = 0.5 * rho * x.quadrature.dot(state.potential.cwiseProduct(rates.elevation_rate));
     const double potential = 0.5 * rho * g * x.quadrature.dot(state.elevation.cwiseAbs2());
     record.energy.push_back(kinetic + potential);

@@ -39,6 +39,7 @@ struct NonlinearTankSetup {
 struct NonlinearTankRecord {
   std::vector<double> time;                         // s
   std::vector<double> right_wall_elevation;         // m, eta at x = length
+  std::vector<double> centre_elevation;             // m, eta at x = length / 2 (the first mode's node)
   // Wave pressure p - rho g max(0, d - z) at x = length, one series per requested height z above
   // the bed (the SPH validation's definition; zero above the water). Pa.
   std::vector<std::vector<double>> right_wall_pressure;

@@ -290,6 +290,22 @@ TEST_CASE("second-order standing wave satisfies the free-surface condition and h
   CHECK_THROWS_AS(standing_wave_wall_pressure_second_order(paper, -0.41), std::invalid_argument);
 }
 
+TEST_CASE("second-order standing wave: the node's double-frequency surface and its deep-water limit", "[wave-theory]") {
+  // Deep water (kd = 16): Penney & Price's eta2 = (k H^2 / 2) cos 2kx cos^2 wt, so k H^2 / 4 at 2 omega.
+  const LinearWave deep = make_linear_wave(0.8, 0.02, 10.0, gravity);
+  const double limit = deep.wavenumber * deep.height * deep.height / 4.0;
+  std::printf("node second harmonic, deep water: %.6e m, k H^2 / 4 = %.6e m\n", standing_wave_node_second_harmonic(deep),
+              limit);
+  REQUIRE(standing_wave_node_second_harmonic(deep) == Approx(limit).epsilon(1e-6));
+  // The section-2.2 wave (kd = 2.55): 10.7 mm, 0.134 x 2H of node range (an independent evaluation of
+  // the formula gave 0.0107 m); it scales as H^2.
+  const LinearWave wave = make_linear_wave(0.8, 0.08, 0.4, gravity);
+  const double node = standing_wave_node_second_harmonic(wave);
+  std::printf("node second harmonic, paper 2.2: %.5f m, node range / 2H = %.4f\n", node, node / wave.height);
+  CHECK(node == Approx(0.0107).margin(5e-5));
+  CHECK(standing_wave_node_second_harmonic(make_linear_wave(0.8, 0.04, 0.4, gravity)) == Approx(node / 4).epsilon(1e-12));
+}
+
 TEST_CASE("Miche breaking limit", "[wave-theory]") {
   const LinearWave wave = make_linear_wave(1.0, 0.1, 0.4, gravity);
   const double limit = miche_breaking_height(1.0, 0.4, gravity);

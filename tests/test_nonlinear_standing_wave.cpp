@@ -133,6 +133,44 @@ TEST_CASE("Nonlinear wall pressure: second-order theory at small height, the pap
   }
 }
 
+TEST_CASE("Nonlinear tank: the node's double-frequency surface follows second-order theory at small height",
+          "[wave-theory]") {
+  // Mid-tank is the first mode's node: the linear surface is still there and the second-order
+  // standing wave moves it at 2 omega (standing_wave_node_second_harmonic). The start leaves the
+  // second mode free at its own frequency (1.42 omega here); a Fourier component at 2 omega over
+  // six periods separates them. The section-2.2 wave's first mode, a = 5 mm (k a = 0.034: the next
+  // correction is (k a)^2 ~ 1e-3 of it).
+  NonlinearTankSetup setup = tank(5e-3, 16, 8);
+  setup.length = 0.4624;  // half the 2.2 wave's length (T = 0.8 s, d = 0.4 m)
+  const double k = M_PI / setup.length, d = setup.depth;
+  const double omega = std::sqrt(9.81 * k * std::tanh(k * d));
+  setup.initial_velocity = 5e-3 * omega / std::tanh(k * d);
+  setup.steps_per_period = 100;
+  const double period = 2.0 * M_PI / omega;
+  const NonlinearTankRecord r = simulate_nonlinear_tank(setup, {}, 7.0 * period, period / 25.0);
+  auto component = [&](const std::vector<double>& series, int harmonic) {
+    double c = 0.0, s = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      if (r.time[i] < period - 1e-9 || r.time[i] >= 7.0 * period - 1e-9) continue;
+      c += series[i] * std::cos(harmonic * omega * r.time[i]);
+      s += series[i] * std::sin(harmonic * omega * r.time[i]);
+      ++n;
+    }
+    return 2.0 * std::hypot(c, s) / n;
+  };
+  const double a = component(r.right_wall_elevation, 1);
+  const double node = component(r.centre_elevation, 2);
+  const LinearWave wave = make_linear_wave(period, a, d, 9.81);
+  REQUIRE(wave.wavenumber == Approx(k).epsilon(1e-9));
+  const double theory = standing_wave_node_second_harmonic(wave);
+  std::printf("nonlinear tank node, a = %.5f m: 2 omega amplitude %.4e m, second order %.4e m (error %.2e); "
+              "first harmonic there %.1e m\n",
+              a, node, theory, node / theory - 1.0, component(r.centre_elevation, 1));
+  CHECK(node == Approx(theory).epsilon(0.01));
+  CHECK(component(r.centre_elevation, 1) < 1e-3 * a);  // the node's linear surface is still
+}
+
 TEST_CASE("Nonlinear tank: bad input is refused", "[wave-theory]") {
   NonlinearTankSetup setup = tank(0.01, 16, 8);
   CHECK_THROWS_AS(simulate_nonlinear_tank(setup, {}, 0.0, 0.01), std::invalid_argument);
