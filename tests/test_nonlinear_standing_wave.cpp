@@ -141,7 +141,7 @@ TEST_CASE("Nonlinear tank: the node's double-frequency surface follows second-or
   // six periods separates them. The section-2.2 wave's first mode, a = 5 mm (k a = 0.034: the next
   // correction is (k a)^2 ~ 1e-3 of it).
   NonlinearTankSetup setup = tank(5e-3, 16, 8);
-  setup.length = 0.4624;  // half the 2.2 wave's length (T = 0.8 s, d = 0.4 m)
+  setup.length = 0.4624;  // the tank tuned to the steep 2.2 wave: half its nonlinear length (linear: 0.4935 m)
   const double k = M_PI / setup.length, d = setup.depth;
   const double omega = std::sqrt(9.81 * k * std::tanh(k * d));
   setup.initial_velocity = 5e-3 * omega / std::tanh(k * d);
