@@ -2,6 +2,7 @@
 // 0 success, 1 a failed run (instability, I/O, failed validation), 2 bad input.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flumelab {
@@ -39,6 +40,9 @@ struct PlotOptions {
   int width = 1280;
   int height = 720;
   bool quiet = false;   // no list of written files on standard output
+  // The fully nonlinear maximum wave pressure (height above the bed m, Pa) when the caller has it
+  // already (validate); heights not listed are computed (a tuned tank, about 40 s).
+  std::vector<std::pair<double, double>> nonlinear_wall_pressure;
 };
 int plot_command(const PlotOptions& options);
 

@@ -87,18 +87,29 @@ ChartSeries constant(const std::string& name, const std::vector<double>& time, d
   return s;
 }
 
-// The fully nonlinear maximum wave pressure (engine/nonlinear_standing_wave) at the heights of the
-// run's pressure probes, for the standing wave of range 2H and period T; empty with a warning when the
-// tank cannot be tuned to that wave (too steep: it breaks).
-std::vector<double> nonlinear_maxima(const SimulationConfig& config, const LinearWave& wave,
-                                     const std::vector<double>& heights) {
+// The fully nonlinear maximum wave pressure (engine/nonlinear_standing_wave), (height above the bed,
+// Pa), at the given heights for the standing wave of range 2H and period T; empty with a warning when
+// the tank cannot be tuned to that wave (too steep: it breaks).
+std::vector<std::pair<double, double>> nonlinear_maxima(const SimulationConfig& config, const LinearWave& wave,
+                                                        const std::vector<double>& heights) {
   if (heights.empty()) return {};
   try {
-    return nonlinear_standing_wave_wall_pressure(wave, heights, config.physics.rest_density_kg_m3).maximum_wave_pressure;
+    const std::vector<double> maxima =
+        nonlinear_standing_wave_wall_pressure(wave, heights, config.physics.rest_density_kg_m3).maximum_wave_pressure;
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t m = 0; m < heights.size(); ++m) out.emplace_back(heights[m], maxima[m]);
+    return out;
   } catch (const std::exception& e) {
     std::cerr << "flumelab plot: warning: no fully nonlinear pressure drawn: " << e.what() << "\n";
     return {};
   }
+}
+
+// The value listed for height z, if any.
+std::optional<double> at_height(const std::vector<std::pair<double, double>>& values, double z) {
+  for (const auto& [height, value] : values)
+    if (std::abs(height - z) < 1e-9) return value;
+  return std::nullopt;
 }
 
 std::string case_prefix(const std::optional<SimulationConfig>& config) {
@@ -167,21 +178,25 @@ int plot_command(const PlotOptions& options) {
     if (fs::is_regular_file(pressure_path)) {
       const ProbeSeries pressure = read_probe_csv(pressure_path.string());
       const std::vector<double>& time = pressure.columns.at(0);
-      // One nonlinear tank for all probes (about 40 s): their heights, in the order of the columns.
-      std::vector<double> heights;
+      auto probe_name = [](const std::string& column) {
+        return ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;
+      };
+      // The fully nonlinear maxima: those the caller has, and one tuned tank (about 40 s) for the
+      // heights it lacks.
+      std::vector<std::pair<double, double>> nonlinear = options.nonlinear_wall_pressure;
+      std::vector<double> missing;
       for (std::size_t k = 1; k < pressure.names.size(); ++k) {
-        const std::string& column = pressure.names[k];
-        const std::string name = ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;
-        const ProbeSpec* probe = find_probe(config, name, "pressure");
-        if (wave && probe && probe->z_m >= 0.0) heights.push_back(probe->z_m);
+        const ProbeSpec* probe = find_probe(config, probe_name(pressure.names[k]), "pressure");
+        if (wave && probe && probe->z_m >= 0.0 && !at_height(nonlinear, probe->z_m)) missing.push_back(probe->z_m);
       }
-      if (wave && !heights.empty() && !options.quiet)
-        std::fprintf(stderr, "flumelab plot: the fully nonlinear wall pressure for the pressure charts (about 40 s)\n");
-      const std::vector<double> nonlinear = wave ? nonlinear_maxima(*config, *wave, heights) : std::vector<double>{};
-      std::size_t next_height = 0;
+      if (!missing.empty()) {
+        if (!options.quiet)
+          std::fprintf(stderr, "flumelab plot: the fully nonlinear wall pressure for the pressure charts (about 40 s)\n");
+        const auto computed = nonlinear_maxima(*config, *wave, missing);
+        nonlinear.insert(nonlinear.end(), computed.begin(), computed.end());
+      }
       for (std::size_t k = 1; k < pressure.names.size(); ++k) {
-        const std::string& column = pressure.names[k];
-        const std::string name = ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;
+        const std::string name = probe_name(pressure.names[k]);
         std::vector<ChartSeries> series = {measured("SPH", time, pressure.columns[k], 1e-3)};
         chart.title = case_prefix(config) + "pressure probe " + name;
         chart.y_title = "p (kPa)";
@@ -195,12 +210,11 @@ int plot_command(const PlotOptions& options) {
             const double maximum = standing_wave_pressure_amplitude(*wave, probe->z_m - d, rho) + still_water;
             series.push_back(constant("linear theory max = " + format_value(maximum / 1000.0) + " kPa", time,
                                       maximum / 1000.0, 1));
-            if (next_height < nonlinear.size()) {
-              const double exact = nonlinear[next_height] + still_water;
+            if (const std::optional<double> wave_pressure = at_height(nonlinear, probe->z_m)) {
+              const double exact = *wave_pressure + still_water;
               series.push_back(constant("fully nonlinear max = " + format_value(exact / 1000.0) + " kPa", time,
                                         exact / 1000.0, 2));
             }
-            ++next_height;
           }
           series.push_back(constant("still water", time, still_water / 1000.0, 7));
         }

@@ -10,12 +10,18 @@ namespace flumelab {
 
 namespace fs = std::filesystem;
 
+std::string read_run_file(const std::string& run_directory, const std::string& relative) {
+  std::ifstream in(fs::path(run_directory) / relative);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool run_finished(const std::string& run_directory) {
+  return read_run_file(run_directory, "status.json").find("\"finished\"") != std::string::npos;
+}
+
 RunDirectory::RunDirectory(std::string path, bool overwrite) : path_(std::move(path)) {
-  const fs::path status = fs::path(path_) / "status.json";
-  if (fs::exists(status) && !overwrite) {
-    std::ifstream in(status);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const bool finished = text.find("\"finished\"") != std::string::npos;
+  if (fs::exists(fs::path(path_) / "status.json") && !overwrite) {
+    const bool finished = run_finished(path_);
     throw PresetError(path_ + ": this directory already holds a " + std::string(finished ? "finished" : "previous") +
                       " run; choose another --out or pass --overwrite to replace it");
   }

@@ -6,6 +6,11 @@
 
 namespace flumelab {
 
+// The text of RUN_DIR/relative ("" when it is missing).
+std::string read_run_file(const std::string& run_directory, const std::string& relative);
+// Whether RUN_DIR/status.json says "finished".
+bool run_finished(const std::string& run_directory);
+
 class RunDirectory {
  public:
   // Prepares `path` for a new run. Refuses (PresetError, exit 2) when it already holds a finished

@@ -8,24 +8,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <tuple>
 #include <iostream>
 
 namespace flumelab {
-
-namespace {
-
-// Paper figures 2 and 3: every gauge and pressure probe of a wave case against linear theory,
-// in RUN_DIR/plots/ (the same charts as `flumelab plot RUN_DIR`). A failed chart is reported by
-// plot_command and does not fail the validation.
-void write_plots(const std::string& run_directory, bool json) {
-  PlotOptions plot;
-  plot.run_directory = run_directory;
-  plot.quiet = json;
-  plot_command(plot);
-}
-
-}  // namespace
 
 int validate_command(const ValidateOptions& options) {
   apply_thread_count(options.threads);
@@ -57,20 +44,36 @@ int validate_command(const ValidateOptions& options) {
       tolerances.nonlinear_pressure = 0.03;
     }
     const bool quiet = options.quiet || options.json;
-    using Validation = std::vector<ValidationRow> (*)(const SimulationConfig&, const std::string&,
-                                                      const WaveValidationTolerances&, bool, bool);
+    // Each case measures its run and may hand the charts what it computed (the wall pressure's
+    // fully nonlinear reference), so that they do not compute it again.
+    using Validation = std::function<std::vector<ValidationRow>(const SimulationConfig&, const std::string&, PlotOptions&)>;
     const std::tuple<const char*, const char*, Validation> wave_cases[] = {
-        {"progressive-wave", "validation-progressive-wave", validate_progressive_wave},
-        {"standing-wave", "validation-standing-wave", validate_standing_wave},
-        {"wall-pressure", "validation-wall-pressure", validate_wall_pressure}};
+        {"progressive-wave", "validation-progressive-wave",
+         [&](const SimulationConfig& c, const std::string& run, PlotOptions&) {
+           return validate_progressive_wave(c, run, tolerances, quiet, options.reuse);
+         }},
+        {"standing-wave", "validation-standing-wave",
+         [&](const SimulationConfig& c, const std::string& run, PlotOptions&) {
+           return validate_standing_wave(c, run, tolerances, quiet, options.reuse);
+         }},
+        {"wall-pressure", "validation-wall-pressure",
+         [&](const SimulationConfig& c, const std::string& run, PlotOptions& plot) {
+           return validate_wall_pressure(c, run, tolerances, quiet, options.reuse, &plot.nonlinear_wall_pressure);
+         }}};
     for (const auto& [name, preset, validate] : wave_cases) {
       if (!wanted(name)) continue;
       SimulationConfig config = load_preset(dir + "/" + preset + ".toml");
       if (options.full) config.sph.dp_m *= 0.5;
       const std::string run_directory = options.work_directory + "/" + preset;
-      const auto r = validate(config, run_directory, tolerances, quiet, options.reuse);
+      // Paper figures 2 and 3: every gauge and pressure probe of the case against theory, in
+      // RUN_DIR/plots/ (the charts of `flumelab plot RUN_DIR`). A failed chart is reported by
+      // plot_command and does not fail the validation.
+      PlotOptions plot;
+      plot.run_directory = run_directory;
+      plot.quiet = options.json;
+      const auto r = validate(config, run_directory, plot);
       rows.insert(rows.end(), r.begin(), r.end());
-      write_plots(run_directory, options.json);
+      plot_command(plot);
     }
   } catch (const PresetError& e) {
     std::cerr << "flumelab validate: bad preset:\n" << e.what() << "\n";

@@ -6,6 +6,7 @@
 #include "app/preset_file.hpp"
 #include "app/probe_series.hpp"
 #include "app/reflection_report.hpp"
+#include "app/run_directory.hpp"
 
 #include "engine/case_setup.hpp"
 #include "engine/goda_wave_pressure.hpp"
@@ -14,8 +15,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <cmath>
 #include <limits>
 
@@ -45,16 +44,9 @@ double mean_over_periods(const std::vector<double>& time, const std::vector<doub
 // Runs the case into run_directory (replacing what is there), or with `reuse` keeps a finished run
 // already there whose preset.toml is exactly the preset this validation would run.
 void run_or_reuse(const SimulationConfig& config, const std::string& run_directory, bool quiet, bool reuse) {
-  if (reuse) {
-    auto text = [](const std::string& path) {
-      std::ifstream in(path);
-      return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    };
-    const bool finished = text(run_directory + "/status.json").find("\"finished\"") != std::string::npos;
-    if (finished && text(run_directory + "/preset.toml") == write_preset(config)) {
-      if (!quiet) std::fprintf(stderr, "flumelab validate: analysing the finished run in %s\n", run_directory.c_str());
-      return;
-    }
+  if (reuse && run_finished(run_directory) && read_run_file(run_directory, "preset.toml") == write_preset(config)) {
+    if (!quiet) std::fprintf(stderr, "flumelab validate: analysing the finished run in %s\n", run_directory.c_str());
+    return;
   }
   run_case(config, run_directory, quiet, true, apply_thread_count(0));  // the threads validate runs on
 }
@@ -221,7 +213,8 @@ std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config
 }
 
 std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config, const std::string& run_directory,
-                                                  const WaveValidationTolerances& tol, bool quiet, bool reuse) {
+                                                  const WaveValidationTolerances& tol, bool quiet, bool reuse,
+                                                  std::vector<std::pair<double, double>>* reference) {
   run_or_reuse(config, run_directory, quiet, reuse);
   const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
   const auto& time = pressure.columns.at(0);
@@ -239,6 +232,8 @@ std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config
       heights.push_back(probe.z_m);
     }
   const NonlinearWallPressure nonlinear = nonlinear_standing_wave_wall_pressure(wave, heights, rho0);
+  if (reference)
+    for (std::size_t m = 0; m < heights.size(); ++m) reference->emplace_back(heights[m], nonlinear.maximum_wave_pressure[m]);
   std::vector<ValidationRow> rows;
   for (std::size_t m = 0; m < pressure_probes.size(); ++m) {
     const ProbeSpec& probe = pressure_probes[m];

@@ -23,9 +23,12 @@ struct WaveValidationTolerances {
 std::vector<ValidationRow> validate_standing_wave(const SimulationConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tolerances, bool quiet,
                                                   bool reuse = false);
+// `reference`, if given, receives the fully nonlinear maxima it judged against (height above the bed
+// m, Pa), for the charts.
 std::vector<ValidationRow> validate_wall_pressure(const SimulationConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tolerances, bool quiet,
-                                                  bool reuse = false);
+                                                  bool reuse = false,
+                                                  std::vector<std::pair<double, double>>* reference = nullptr);
 
 // The section 2.2 waves on a beach (passive damping zone, no structure, no absorption): the wave
 // height at every gauge against H, and its loss per metre along the flume (least-squares line

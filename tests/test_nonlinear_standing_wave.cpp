@@ -3,6 +3,7 @@
 // second-order theory at small amplitude and at depth.
 #include "engine/linear_wave_theory.hpp"
 #include "engine/nonlinear_standing_wave.hpp"
+#include "engine/reflection_analysis.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,9 +18,9 @@ namespace {
 
 // The first mode of a 0.73 m tank with 0.4 m of water: k = pi / 0.73 m, T = 0.998 s (the paper's
 // section 2.3 wave). u0 = a omega / tanh kd gives a wall amplitude of about a.
-NonlinearTankSetup tank(double amplitude, int x_modes, int sigma_modes) {
+NonlinearTankSetup tank(double amplitude, int x_modes, int sigma_modes, double length = 0.73) {
   NonlinearTankSetup setup;
-  setup.length = 0.73;
+  setup.length = length;
   setup.depth = 0.4;
   const double k = M_PI / setup.length;
   const double omega = std::sqrt(9.81 * k * std::tanh(k * setup.depth));
@@ -140,24 +141,16 @@ TEST_CASE("Nonlinear tank: the node's double-frequency surface follows second-or
   // second mode free at its own frequency (1.42 omega here); a Fourier component at 2 omega over
   // six periods separates them. The section-2.2 wave's first mode, a = 5 mm (k a = 0.034: the next
   // correction is (k a)^2 ~ 1e-3 of it).
-  NonlinearTankSetup setup = tank(5e-3, 16, 8);
-  setup.length = 0.4624;  // the tank tuned to the steep 2.2 wave: half its nonlinear length (linear: 0.4935 m)
+  // The tank tuned to the steep 2.2 wave: half its nonlinear length (linear: 0.4935 m).
+  NonlinearTankSetup setup = tank(5e-3, 16, 8, 0.4624);
+  setup.steps_per_period = 100;
   const double k = M_PI / setup.length, d = setup.depth;
   const double omega = std::sqrt(9.81 * k * std::tanh(k * d));
-  setup.initial_velocity = 5e-3 * omega / std::tanh(k * d);
-  setup.steps_per_period = 100;
-  const double period = 2.0 * M_PI / omega;
-  const NonlinearTankRecord r = simulate_nonlinear_tank(setup, {}, 7.0 * period, period / 25.0);
+  const double period = 2.0 * M_PI / omega, interval = period / 25.0;
+  const NonlinearTankRecord r = simulate_nonlinear_tank(setup, {}, 7.0 * period, interval);
+  const TrimmedWindow window = trim_to_whole_periods(r.time.size(), interval, 0.0, period, period, 7.0 * period);
   auto component = [&](const std::vector<double>& series, int harmonic) {
-    double c = 0.0, s = 0.0;
-    int n = 0;
-    for (std::size_t i = 0; i < r.time.size(); ++i) {
-      if (r.time[i] < period - 1e-9 || r.time[i] >= 7.0 * period - 1e-9) continue;
-      c += series[i] * std::cos(harmonic * omega * r.time[i]);
-      s += series[i] * std::sin(harmonic * omega * r.time[i]);
-      ++n;
-    }
-    return 2.0 * std::hypot(c, s) / n;
+    return harmonic_component(series, interval, 0.0, period, harmonic, window).amplitude;
   };
   const double a = component(r.right_wall_elevation, 1);
   const double node = component(r.centre_elevation, 2);
