@@ -69,6 +69,14 @@ double phase_averaged_maximum(const std::vector<double>& time, const std::vector
   return *std::max_element(average.begin(), average.end());
 }
 
+double phase_averaged_range(const std::vector<double>& time, const std::vector<double>& values, double period,
+                            double start, double end) {
+  const std::vector<double> average = phase_averaged_record(time, values, period, start, end);
+  if (average.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto [lowest, highest] = std::minmax_element(average.begin(), average.end());
+  return *highest - *lowest;
+}
+
 double harmonic_series_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
                                double start, double end, int harmonics) {
   const std::vector<double> average = phase_averaged_record(time, values, period, start, end);

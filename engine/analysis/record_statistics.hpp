@@ -21,6 +21,11 @@ std::vector<double> phase_averaged_record(const std::vector<double>& time, const
 // Its largest value (NaN when it is empty).
 double phase_averaged_maximum(const std::vector<double>& time, const std::vector<double>& values, double period,
                               double start, double end);
+// Its crest-to-trough range (NaN when it is empty): a wave's height without the noise that is not
+// locked to the period (each period's own range adds that noise: at dp = 0.005 m it read the 2.2
+// antinodes 4 % above their phase-averaged range).
+double phase_averaged_range(const std::vector<double>& time, const std::vector<double>& values, double period,
+                            double start, double end);
 // The largest value of the phase-averaged record's Fourier series kept to its mean and harmonics
 // 1..harmonics (evaluated on a grid 16 times finer than the record's): the wave's own pressure
 // without the acoustic modes of weakly compressible SPH, which stand still in the water column and so

@@ -38,6 +38,30 @@ TEST_CASE("Phase-averaged maximum: a periodic record's own maximum, and noise no
   REQUIRE(std::isnan(phase_averaged_maximum(time, clean, period, 9.0, 9.5)));
 }
 
+TEST_CASE("Phase-averaged range: a periodic record's crest to trough, below the mean per-period range under noise",
+          "[statistics]") {
+  // A steep standing-wave surface at an antinode: 0.08 m at the wave frequency, 0.01 m at twice it,
+  // 0.002 m at three times it (range 0.164 m), sampled every 0.02 s over T = 0.8 s, plus 3 mm of
+  // 13.1 Hz noise that is not locked to the period (10.48 cycles a period).
+  const double period = 0.8, w = 2.0 * M_PI / period;
+  std::vector<double> time, clean, noisy;
+  for (int n = 0; n <= 800; ++n) {
+    const double t = 0.02 * n;
+    time.push_back(t);
+    clean.push_back(0.08 * std::cos(w * t) + 0.01 * std::cos(2.0 * w * t) + 0.002 * std::cos(3.0 * w * t));
+    noisy.push_back(clean.back() + 0.003 * std::sin(2.0 * M_PI * 13.1 * t));
+  }
+  const double exact = 0.164;  // crest 0.092 at w t = 0, trough -0.072 at w t = pi
+  REQUIRE(phase_averaged_range(time, clean, period, 10.0, 13.2) == Approx(exact).epsilon(1e-9));
+  const double averaged = phase_averaged_range(time, noisy, period, 10.0, 13.2);
+  const double per_period = mean_period_range(time, noisy, period, 10.0, 13.2);
+  std::printf("phase-averaged range with 3 mm of noise: %.5f m, mean per-period range %.5f m (exact %.3f m)\n", averaged,
+              per_period, exact);
+  CHECK(std::abs(averaged / exact - 1.0) < 0.005);  // four periods: the noise averages down
+  CHECK(per_period / exact - 1.0 > 0.01);           // each period's range rides on the noise
+  REQUIRE(std::isnan(phase_averaged_range(time, clean, period, 10.0, 10.5)));
+}
+
 TEST_CASE("Harmonic-series maximum: a wave record's own peak, without an acoustic ring locked to the wave period",
           "[statistics]") {
   // Wave pressure with three harmonics, sampled every 0.02 s, plus what weakly compressible SPH adds
