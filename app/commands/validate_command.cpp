@@ -147,6 +147,11 @@ int validate_command(const ValidateOptions& options) {
          [&](const CaseConfig& c, const std::string& run, PlotOptions&) {
            return validate_long_standing_wave(c, run, tolerances, quiet, options.reuse);
          }},
+        // The 2.2 standing wave in a closed tank against fully nonlinear potential flow.
+        {"sloshing", "validation-sloshing", "validation-sloshing", {},
+         [&](const CaseConfig& c, const std::string& run, PlotOptions&) {
+           return validate_sloshing_tank(c, run, tolerances, quiet, options.reuse);
+         }},
         {"wall-pressure", "validation-wall-pressure", "validation-wall-pressure", {},
          [&](const CaseConfig& c, const std::string& run, PlotOptions& plot) {
            return validate_wall_pressure(c, run, tolerances, quiet, options.reuse, &plot.nonlinear_wall_pressure);

@@ -9,6 +9,7 @@
 
 #include "app/case/flume_case.hpp"
 #include "app/case/probe_tables.hpp"
+#include "engine/analysis/wave_train_windows.hpp"
 #include "engine/waves/goda_wave_pressure.hpp"
 #include "engine/waves/linear_wave_theory.hpp"
 #include "engine/waves/nonlinear_standing_wave.hpp"
@@ -22,15 +23,30 @@ namespace flumelab {
 
 namespace {
 
-// Runs the case into run_directory (replacing what is there), or with `reuse` keeps a finished run
-// already there whose preset.toml is exactly the preset this validation would run.
+// Whether a run's preset text simulates exactly what `config` does: equal presets once the run's
+// [analysis] section (what is measured, not what is simulated) is replaced by config's.
+bool same_simulation(const std::string& run_preset, const CaseConfig& config) {
+  if (run_preset.empty()) return false;
+  try {
+    CaseConfig run = parse_preset(run_preset, "preset.toml");
+    run.analysis = config.analysis;
+    return write_preset(run) == write_preset(config);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 void run_or_reuse(const CaseConfig& config, const std::string& run_directory, bool quiet, bool reuse) {
-  if (reuse && run_finished(run_directory) && read_run_file(run_directory, "preset.toml") == write_preset(config)) {
+  if (reuse && run_finished(run_directory) && same_simulation(read_run_file(run_directory, "preset.toml"), config)) {
     if (!quiet) std::fprintf(stderr, "flumelab validate: analysing the finished run in %s\n", run_directory.c_str());
     return;
   }
   run_case(config, run_directory, quiet, true, apply_thread_count(0));  // the threads validate runs on
 }
+
+namespace {
 
 ValidationRow row(const std::string& case_name, const std::string& quantity, double theory, double paper, double ours,
                   double tolerance) {
@@ -68,30 +84,122 @@ const std::vector<double>& column(const ProbeSeries& series, const std::string& 
   return *c;
 }
 
+// The case's wave train: started by the paddle at x = 0 with the preset's ramp, reflected by the end
+// of the open flume, travelling at linear theory's group speed.
+WaveTrainTravel wave_train_travel(const CaseConfig& config, const FlumeLayout& layout, const LinearWave& wave) {
+  WaveTrainTravel travel;
+  travel.paddle_x = 0.0;
+  travel.face_x = layout.open_water_end_x;
+  travel.group_speed = wave.group_speed;
+  travel.ramp_s = config.wavemaker.ramp_periods * wave.period;
+  travel.period = wave.period;
+  return travel;
+}
+
+// A quarter period off each end of a window between two arrivals: the fronts are not sharp.
+double front_margin(const LinearWave& wave) { return 0.25 * wave.period; }
+
+double gauge_x(const CaseConfig& config, const FlumeLayout& layout, const std::string& name) {
+  for (const auto& probe : config.probes)
+    if (probe.name == name) {
+      std::string problem;
+      const double x = probe_x(probe, layout, &problem);
+      if (!problem.empty()) throw std::runtime_error("probe '" + name + "': " + problem);
+      return x;
+    }
+  throw std::runtime_error(config.case_info.name + ": the preset declares no gauge '" + name + "'");
+}
+
+std::string window_text(const TimeWindow& w) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.2f-%.2f s", w.start, w.end);
+  return text;
+}
+
+// A judged row: the preset's analysis window lies inside the interval where the wave field is
+// stationary (its seconds outside it, 0 to pass).
+ValidationRow window_row(const std::string& case_name, const CaseConfig& config, const TimeWindow& clean) {
+  const TimeWindow used{config.analysis.window_start_s, config.analysis.window_end_s};
+  const double outside = std::max(0.0, clean.start - used.start) + std::max(0.0, used.end - clean.end);
+  ValidationRow r = zero_row(case_name,
+                             "analysis window " + window_text(used) + ": seconds outside the transient-free " +
+                                 window_text(clean),
+                             outside, 0.0);
+  r.reference = "travel times (group speed)";
+  return r;
+}
+
+// The incident wave as a laboratory measures it: at A1-A2 while only the incident wave passes them
+// (after its full height arrived, before the face's reflection), its height the crest-to-trough range
+// of the phase-averaged record, averaged over the pair (L/4 apart, which cancels a small reflected
+// part). A Goda-Suzuki first harmonic of a steep wave lies below its height (third-order Stokes: by
+// 3/8 (k a)^2, 2.4 % for the 2.2 wave) and is reported beside it. Measured in a window across the
+// paddle's answer to the reflection, as it was before, these rows read the absorber's start-up.
 void add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name, const CaseConfig& config,
                        const std::string& run_directory, const WaveValidationTolerances& tol) {
-  const double start = config.analysis.window_start_s, end = config.analysis.window_end_s;
-  const ReflectionReport a = analyze_reflection(run_directory, config, {"A1", "A2"}, start, end);
-  const ReflectionReport b = analyze_reflection(run_directory, config, {"B1", "B2"}, start, end);
-  const double target = config.wavemaker.height_m;
-  rows.push_back(row(name, "incident H (Goda-Suzuki, A1-A2) / H", 1.0, std::nan(""),
-                     a.two_gauge.incident_height / target, tol.incident_height));
-  const double distance = config.probes.empty() ? 1.0 : (b.gauge_x[0] - a.gauge_x[0]);
-  const double decay = (a.two_gauge.incident_height - b.two_gauge.incident_height) / a.two_gauge.incident_height /
-                       distance;
-  rows.push_back(zero_row(name, "incident-height decay per metre (A -> B)", decay, tol.decay_per_metre));
+  const FlumeLayout layout = flume_layout(config);
+  const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m,
+                                           config.physics.gravity_m_s2);
+  const WaveTrainTravel travel = wave_train_travel(config, layout, wave);
+  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const auto& time = gauges.columns.at(0);
+  const double target = config.wavemaker.height_m, margin = front_margin(wave);
+  struct PairHeight {
+    TimeWindow window;
+    double height = std::nan("");
+    double x = 0.0;
+  };
+  auto pair_height = [&](const std::string& first, const std::string& second) {
+    PairHeight p;
+    const double x1 = gauge_x(config, layout, first), x2 = gauge_x(config, layout, second);
+    p.x = x1;
+    p.window = whole_periods(incident_only_window(travel, x1, x2), wave.period, margin, config.time.output_interval_s);
+    if (p.window.length() < 2.0 * wave.period - 1e-9) return p;  // no two whole periods of incident wave alone
+    p.height = 0.5 * (phase_averaged_range(time, column(gauges, first + "_eta_m"), wave.period, p.window.start,
+                                           p.window.end) +
+                      phase_averaged_range(time, column(gauges, second + "_eta_m"), wave.period, p.window.start,
+                                           p.window.end));
+    return p;
+  };
+  const PairHeight a = pair_height("A1", "A2");
+  rows.push_back(row(name, "incident H before the reflection (A1-A2, " + window_text(a.window) + ") / H", 1.0,
+                     std::nan(""), a.height / target, tol.incident_height));
+  if (std::isfinite(a.height)) {
+    const ReflectionReport goda = analyze_reflection(run_directory, config, {"A1", "A2"}, a.window.start, a.window.end);
+    rows.push_back(report_only(row(name, "incident first harmonic 2 a_I (Goda-Suzuki, same window) / H", 1.0,
+                                   std::nan(""), goda.two_gauge.incident_height / target, 1.0)));
+    ValidationRow clean = zero_row(name, "reflected part in that window (Goda-Suzuki K_r, A1-A2)",
+                                   goda.two_gauge.reflection_coefficient, 1.0);
+    clean.reference = "0: incident only";
+    rows.push_back(report_only(clean));
+  }
+  // The loss from A to B, each pair in its own incident-only window (where B has two whole periods
+  // of it; in the 2.3 flume it has not, and the progressive-wave case judges the loss).
+  const PairHeight b = pair_height("B1", "B2");
+  if (std::isfinite(a.height) && std::isfinite(b.height)) {
+    const double decay = (a.height - b.height) / a.height / (b.x - a.x);
+    rows.push_back(zero_row(name, "incident-height decay per metre (A -> B, before the reflection)", decay,
+                            tol.decay_per_metre));
+  }
+  // The face's reflection where B1-B2 stand in the formed standing wave before the paddle answers.
   // Reported, not judged: the solid caisson reflects fully in theory.
-  ValidationRow k = row(name, "reflection coefficient K_r (A1-A2)", 1.0, std::nan(""), a.two_gauge.reflection_coefficient,
-                        1.0);
-  rows.push_back(report_only(k));
+  const double face = layout.open_water_end_x;
+  const double b1 = gauge_x(config, layout, "B1"), b2 = gauge_x(config, layout, "B2");
+  const TimeWindow standing =
+      whole_periods(standing_wave_window(travel, face - std::max(b1, b2), face - std::min(b1, b2)), wave.period, margin, config.time.output_interval_s);
+  if (standing.length() >= 2.0 * wave.period - 1e-9) {
+    const ReflectionReport r = analyze_reflection(run_directory, config, {"B1", "B2"}, standing.start, standing.end);
+    rows.push_back(report_only(row(name, "reflection coefficient K_r (B1-B2, " + window_text(standing) + ")", 1.0,
+                                   std::nan(""), r.two_gauge.reflection_coefficient, 1.0)));
+  }
 }
 
 }  // namespace
 
 namespace {
 
-// The standing wave's envelope along a wave-gauge line: the mean per-period range at each gauge, by
-// distance from the face.
+// The standing wave's envelope along a wave-gauge line: the range of the phase-averaged record at
+// each gauge (the noise that is not locked to the period averages out), by distance from the face.
 struct Envelope {
   std::vector<double> distance, range;
 };
@@ -104,7 +212,7 @@ Envelope gauge_line_envelope(const CaseConfig& config, const ProbeSeries& gauges
       const std::vector<double>* eta = gauges.column(wave_gauge_line_column(probe, x));
       if (!eta) continue;
       e.distance.push_back(face - x);
-      e.range.push_back(mean_period_range(gauges.columns.at(0), *eta, config.wavemaker.period_s, start, end));
+      e.range.push_back(phase_averaged_range(gauges.columns.at(0), *eta, config.wavemaker.period_s, start, end));
     }
   }
   return e;
@@ -151,9 +259,17 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
   // that wave.
   const bool judge_envelope = !envelope.distance.empty();
   std::vector<ValidationRow> rows;
+  // Everything measured here lies within `farthest` of the face: the window must fall after the
+  // standing wave formed there and before the paddle's answer to the reflection comes back.
+  double farthest = envelope.distance.empty() ? 0.0 : *std::max_element(envelope.distance.begin(), envelope.distance.end());
+  for (const char* g : {"G1", "G2", "G3", "G4", "G5", "G6"})
+    farthest = std::max(farthest, layout.open_water_end_x - gauge_x(config, layout, g));
+  const TimeWindow formed = standing_wave_window(wave_train_travel(config, layout, wave), 0.0, farthest);
+  const double margin = front_margin(wave);
+  rows.push_back(window_row(name, config, {formed.start + margin, formed.end - margin}));
   int n = 1;
   for (const char* g : {"G2", "G4", "G6"}) {
-    const double range = mean_period_range(time, column(gauges, std::string(g) + "_eta_m"), period, start, end);
+    const double range = phase_averaged_range(time, column(gauges, std::string(g) + "_eta_m"), period, start, end);
     ValidationRow r = row(name, std::string("antinode ") + g + " surface range (m)", two_h,
                           std::string(g) == "G2" ? 0.158 : std::nan(""), range, tol.antinode_range);
     rows.push_back(judge_envelope ? report_only(r) : r);
@@ -169,7 +285,7 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
   }
   n = 0;
   for (const char* g : {"G1", "G3", "G5"}) {
-    const double range = mean_period_range(time, column(gauges, std::string(g) + "_eta_m"), period, start, end);
+    const double range = phase_averaged_range(time, column(gauges, std::string(g) + "_eta_m"), period, start, end);
     ValidationRow r = zero_row(name, std::string("node ") + g + " surface range / 2H", range / two_h, tol.node_range);
     rows.push_back(judge_envelope ? report_only(r) : r);
     if (judge_envelope) {
@@ -212,7 +328,7 @@ std::vector<ValidationRow> validate_long_standing_wave(const CaseConfig& config,
       if (!envelope.distance.empty())
         ranges.push_back(envelope_extreme(envelope, n * 0.5 * wave.length, 0.25 * wave.length, true).first);
       else
-        ranges.push_back(mean_period_range(time, column(gauges, "G" + std::to_string(2 * n) + "_eta_m"), period, start, end));
+        ranges.push_back(phase_averaged_range(time, column(gauges, "G" + std::to_string(2 * n) + "_eta_m"), period, start, end));
     }
     return ranges;
   };
@@ -276,9 +392,16 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
       heights.push_back(probe.z_m);
     }
   const NonlinearWallPressure nonlinear = nonlinear_standing_wave_wall_pressure(wave, heights, rho0);
+  std::vector<ValidationRow> rows;
+  {
+    // The pressures and the face gauge are measured at the face: after the standing wave formed
+    // there, before the paddle's answer to the reflection arrives.
+    const FlumeLayout layout = flume_layout(config);
+    const TimeWindow formed = standing_wave_window(wave_train_travel(config, layout, wave), 0.0, wave.length / 20.0);
+    rows.push_back(window_row(name, config, {formed.start + front_margin(wave), formed.end - front_margin(wave)}));
+  }
   if (reference)
     for (std::size_t m = 0; m < heights.size(); ++m) reference->emplace_back(heights[m], nonlinear.maximum_wave_pressure[m]);
-  std::vector<ValidationRow> rows;
   for (std::size_t m = 0; m < pressure_probes.size(); ++m) {
     const ProbeSpec& probe = pressure_probes[m];
     // Wave pressure: the probe's pressure less that of the model's still water at its height (as a
@@ -378,7 +501,7 @@ std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, c
   std::vector<double> xs, heights;
   for (const auto& probe : config.probes) {
     if (probe.kind != ProbeKind::wave_gauge) continue;
-    const double height = mean_period_range(time, column(gauges, probe.name + "_eta_m"), period, start, end);
+    const double height = phase_averaged_range(time, column(gauges, probe.name + "_eta_m"), period, start, end);
     std::string problem;
     const double x = probe_x(probe, layout, &problem);
     xs.push_back(x);
@@ -395,6 +518,136 @@ std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, c
   std::snprintf(quantity, sizeof quantity, "wave-height decay per metre (x=%.2f-%.2f m)",
                 *std::min_element(xs.begin(), xs.end()), *std::max_element(xs.begin(), xs.end()));
   rows.push_back(zero_row(name, quantity, height_decay_per_metre(xs, heights), tol.progressive_decay_per_metre));
+  return rows;
+}
+
+namespace {
+
+// Up-crossings of a record through `level` (linear interpolation between samples).
+std::vector<double> up_crossings(const std::vector<double>& time, const std::vector<double>& values, double level) {
+  std::vector<double> crossings;
+  for (std::size_t n = 1; n < values.size(); ++n)
+    if (values[n - 1] < level && values[n] >= level)
+      crossings.push_back(time[n - 1] + (level - values[n - 1]) / (values[n] - values[n - 1]) * (time[n] - time[n - 1]));
+  return crossings;
+}
+
+// A standing-wave record's periods: the mean period and mean crest-to-trough range of the first
+// `periods` whole periods between up-crossings of the record's mean, and the mean crest.
+struct PeriodStatistics {
+  double period = std::nan(""), range = std::nan(""), crest = std::nan("");
+  double first_crossing = std::nan("");  // s, where the first whole period starts
+  int periods = 0;
+};
+
+PeriodStatistics period_statistics(const std::vector<double>& time, const std::vector<double>& values, int periods) {
+  PeriodStatistics p;
+  double mean = 0.0;
+  for (const double v : values) mean += v / static_cast<double>(values.size());
+  const std::vector<double> crossings = up_crossings(time, values, mean);
+  const int whole = std::min(periods, static_cast<int>(crossings.size()) - 1);
+  if (whole < 1) return p;
+  double range = 0.0, crest = 0.0;
+  for (int w = 0; w < whole; ++w) {
+    double high = -std::numeric_limits<double>::infinity(), low = std::numeric_limits<double>::infinity();
+    for (std::size_t n = 0; n < time.size(); ++n)
+      if (time[n] >= crossings[w] && time[n] < crossings[w + 1]) high = std::max(high, values[n]), low = std::min(low, values[n]);
+    range += (high - low) / whole;
+    crest += (high - mean) / whole;
+  }
+  p.period = (crossings[whole] - crossings[0]) / whole;
+  p.first_crossing = crossings[0];
+  p.range = range;
+  p.crest = crest;
+  p.periods = whole;
+  return p;
+}
+
+}  // namespace
+
+std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
+                                                  const WaveValidationTolerances& tol, bool quiet, bool reuse) {
+  if (!(config.water.sloshing_velocity_m_s > 0.0) || config.wavemaker.type != WavemakerType::none)
+    throw std::runtime_error(config.case_info.name + ": the sloshing case needs water.sloshing_velocity_m_s > 0 and no wavemaker");
+  run_or_reuse(config, run_directory, quiet, reuse);
+  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const auto& time = gauges.columns.at(0);
+  const FlumeLayout layout = flume_layout(config);
+  // The same start in fully nonlinear potential flow: the tank's length on the lattice, the preset's
+  // depth and first-mode velocity, gauges where the SPH's are.
+  NonlinearTankSetup setup;
+  setup.length = layout.tank_end_x;
+  setup.depth = config.water.depth_m;
+  setup.gravity = config.physics.gravity_m_s2;
+  setup.density = config.physics.rest_density_kg_m3;
+  setup.initial_velocity = config.water.sloshing_velocity_m_s;
+  setup.x_modes = 24;  // as the wall-pressure reference: spectrally converged for the 2.2 wave
+  setup.sigma_modes = 12;
+  setup.steps_per_period = 200;
+  std::vector<const ProbeSpec*> probes, pressure_probes;
+  std::vector<double> heights;
+  for (const ProbeSpec& probe : config.probes)
+    if (probe.kind == ProbeKind::wave_gauge) {
+      probes.push_back(&probe);
+      setup.gauge_positions.push_back(gauge_x(config, layout, probe.name));
+    } else if (probe.kind == ProbeKind::pressure) {
+      pressure_probes.push_back(&probe);  // on the right wall's face, where the reference has them
+      heights.push_back(probe.z_m);
+    }
+  if (probes.empty()) throw std::runtime_error(config.case_info.name + ": the sloshing case declares no wave gauge");
+  const NonlinearTankRecord exact =
+      simulate_nonlinear_tank(setup, heights, config.time.duration_s, config.time.output_interval_s);
+  const double linear_period = exact.linear_period;
+  const int periods = static_cast<int>(std::floor(config.time.duration_s / linear_period)) - 1;
+  const std::string name = "standing wave in a closed tank (2.2)";
+  std::vector<ValidationRow> rows;
+  for (std::size_t g = 0; g < probes.size(); ++g) {
+    const PeriodStatistics sph = period_statistics(time, column(gauges, probes[g]->name + "_eta_m"), periods);
+    const PeriodStatistics reference = period_statistics(exact.time, exact.gauge_elevation[g], periods);
+    char quantity[128];
+    const double distance = layout.tank_end_x - setup.gauge_positions[g];
+    // Near a wall (an antinode) the range and period are judged; at the centre (the node) the
+    // range is the double-frequency part, reported.
+    const bool antinode = distance < 0.25 * layout.tank_end_x;
+    std::snprintf(quantity, sizeof quantity, "%s (%.3f m from the right wall) surface range, periods 1-%d (m)",
+                  probes[g]->name.c_str(), distance, sph.periods);
+    ValidationRow r = row(name, quantity, reference.range, std::nan(""), sph.range, tol.antinode_range);
+    r.reference = "fully nonlinear potential flow";
+    rows.push_back(antinode ? r : report_only(r));
+    if (!antinode) continue;
+    std::snprintf(quantity, sizeof quantity, "%s mean crest above the mean level (m)", probes[g]->name.c_str());
+    ValidationRow c = row(name, quantity, reference.crest, std::nan(""), sph.crest, 1.0);
+    c.reference = "fully nonlinear potential flow";
+    rows.push_back(report_only(c));
+    std::snprintf(quantity, sizeof quantity, "%s period (up-crossings) (s)", probes[g]->name.c_str());
+    ValidationRow t = row(name, quantity, reference.period, std::nan(""), sph.period, tol.sloshing_period);
+    t.reference = "fully nonlinear potential flow";
+    rows.push_back(t);
+  }
+  // The wave pressure on the right wall (less the still water's at each height, as in the 2.3
+  // case): the largest value of the phase-averaged record's acoustic-free harmonics over the wall
+  // gauge's whole periods, each record over its own periods.
+  if (!pressure_probes.empty()) {
+    const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
+    const PeriodStatistics sph = period_statistics(time, column(gauges, probes.front()->name + "_eta_m"), periods);
+    const PeriodStatistics reference = period_statistics(exact.time, exact.gauge_elevation.front(), periods);
+    const int harmonics = acoustic_free_harmonics(config.sound_speed(), config.water.depth_m, reference.period);
+    for (std::size_t m = 0; m < pressure_probes.size(); ++m) {
+      std::vector<double> wave_pressure = column(pressure, pressure_probes[m]->name + "_p_Pa");
+      const double still_water = still_water_pressure(config, pressure_probes[m]->z_m);
+      for (double& p : wave_pressure) p -= still_water;
+      const double ours = harmonic_series_maximum(pressure.columns.at(0), wave_pressure, sph.period, sph.first_crossing,
+                                                  sph.first_crossing + sph.periods * sph.period, harmonics);
+      const double exact_maximum =
+          harmonic_series_maximum(exact.time, exact.right_wall_pressure[m], reference.period, reference.first_crossing,
+                                  reference.first_crossing + reference.periods * reference.period, harmonics);
+      char quantity[128];
+      std::snprintf(quantity, sizeof quantity, "max wave pressure on the wall z=%.1f m (kPa)", pressure_probes[m]->z_m);
+      ValidationRow r = row(name, quantity, exact_maximum / 1000.0, std::nan(""), ours / 1000.0, tol.nonlinear_pressure);
+      r.reference = "fully nonlinear potential flow";
+      rows.push_back(r);
+    }
+  }
   return rows;
 }
 

@@ -1,6 +1,8 @@
-// The paper's wave validation cases (sections 2.2 and 2.3) against linear theory: standing-wave
-// surface ranges at nodes and antinodes, incident height by Goda & Suzuki, wave-height decay
-// along the flume, and the maximum wave pressure on the caisson face.
+// The paper's wave validation cases (sections 2.2 and 2.3) against linear theory and fully nonlinear
+// potential flow: standing-wave surface ranges at nodes and antinodes (phase-averaged, in a window
+// the travel times show free of the fronts and of the paddle's answer to the reflection), the
+// incident height before the reflection arrives, its loss along the flume, the maximum wave
+// pressure on the caisson face, and the 2.2 standing wave in a closed tank.
 #pragma once
 #include "app/validation/validation_cases.hpp"
 #include "engine/analysis/record_statistics.hpp"
@@ -21,7 +23,15 @@ struct WaveValidationTolerances {
   // periods 10-20, and the water's area at the end against the start.
   double long_run_antinode = 0.03;
   double long_run_area = 0.005;
+  // The closed tank's standing wave against fully nonlinear potential flow: the period (the surface
+  // range near the walls is judged at antinode_range).
+  double sloshing_period = 0.01;
 };
+
+// Runs the case into run_directory (replacing what is there), or with `reuse` measures a finished
+// run already there whose preset simulates what config does (the [analysis] section may differ:
+// it changes what is measured, not the run).
+void run_or_reuse(const CaseConfig& config, const std::string& run_directory, bool quiet, bool reuse);
 
 // Runs the case into run_directory (overwritten) and measures it; with `reuse`, a finished run already
 // there whose preset.toml is exactly this case's is measured instead of being run again.
@@ -46,5 +56,14 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
 std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, const std::string& run_directory,
                                                      const WaveValidationTolerances& tolerances, bool quiet,
                                                      bool reuse = false);
+
+// The section-2.2 standing wave without paddle or caisson: the first sloshing mode of a closed tank
+// started flat with the linear mode's velocity (water.sloshing_velocity_m_s), against the same start
+// in fully nonlinear potential flow (nonlinear_standing_wave.hpp) at the same gauges: the surface
+// range and period near the walls over the whole periods of the run. An exact inviscid reference for
+// the SPH's steep standing wave and its walls, with no wavemaker, absorber or reflection analysis.
+std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
+                                                  const WaveValidationTolerances& tolerances, bool quiet,
+                                                  bool reuse = false);
 
 }  // namespace flumelab

@@ -39,6 +39,19 @@ struct CosineGrid {
     return sum;
   }
 
+  // The cosine series through the point values at x = fraction * length, 0 <= fraction <= 1.
+  double value_at(const Vector& values, double fraction) const {
+    const int n = static_cast<int>(values.size()) - 1;
+    double sum = 0.0;
+    for (int m = 0; m <= n; ++m) {
+      const double eps = (m == 0 || m == n) ? 1.0 : 2.0;
+      double coefficient = 0.0;
+      for (int i = 0; i <= n; ++i) coefficient += ((i == 0 || i == n) ? 0.5 : 1.0) * values(i) * std::cos(pi * m * i / n);
+      sum += eps / n * coefficient * std::cos(pi * m * fraction);
+    }
+    return sum;
+  }
+
   CosineGrid(int n, double length) {
     x.resize(n + 1);
     for (int i = 0; i <= n; ++i) x(i) = length * i / n;
@@ -245,6 +258,10 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   const double dt = sample_interval / steps_per_sample;
   const int samples = static_cast<int>(std::floor(duration / sample_interval + 1e-9));
   record.right_wall_pressure.assign(wall_heights.size(), {});
+  for (const double position : setup.gauge_positions)
+    if (!(position >= 0.0 && position <= setup.length))
+      throw std::invalid_argument("nonlinear tank: a gauge lies outside the tank (0 <= x <= length)");
+  record.gauge_elevation.assign(setup.gauge_positions.size(), {});
 
   MappedLaplace laplace(x, s, d);
   auto rates_at = [&](const SurfaceState& y) {
@@ -256,6 +273,8 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
     record.time.push_back(time);
     record.right_wall_elevation.push_back(state.elevation(right));
     record.centre_elevation.push_back(x.value_at_centre(state.elevation));
+    for (std::size_t g = 0; g < setup.gauge_positions.size(); ++g)
+      record.gauge_elevation[g].push_back(x.value_at(state.elevation, setup.gauge_positions[g] / setup.length));
     const double kinetic = 0.5 * rho * x.quadrature.dot(state.potential.cwiseProduct(rates.elevation_rate));
     const double potential = 0.5 * rho * g * x.quadrature.dot(state.elevation.cwiseAbs2());
     record.energy.push_back(kinetic + potential);

@@ -34,12 +34,14 @@ struct NonlinearTankSetup {
   int x_modes = 32;                // cosine modes 0..x_modes (collocation points per surface)
   int sigma_modes = 16;            // Chebyshev polynomials 0..sigma_modes over the depth
   int steps_per_period = 400;      // Runge-Kutta steps per linear period of the first mode
+  std::vector<double> gauge_positions;  // m from the left wall: where gauge_elevation samples eta
 };
 
 struct NonlinearTankRecord {
   std::vector<double> time;                         // s
   std::vector<double> right_wall_elevation;         // m, eta at x = length
   std::vector<double> centre_elevation;             // m, eta at x = length / 2 (the first mode's node)
+  std::vector<std::vector<double>> gauge_elevation; // m, eta at each of setup.gauge_positions (cosine series)
   // Wave pressure p - rho g max(0, d - z) at x = length, one series per requested height z above
   // the bed (the SPH validation's definition; zero above the water). Pa.
   std::vector<std::vector<double>> right_wall_pressure;

@@ -2,6 +2,7 @@
 // dp = 0.02 m (H/dp = 4-5 instead of 8), 12 s, looser tolerances stated below. The full cases
 // run in `flumelab validate` (dp = 0.01 m) with the paper's targets.
 #include "app/case/preset_file.hpp"
+#include "app/case/run_directory.hpp"
 #include "app/validation/wave_validation.hpp"
 
 #include <catch2/catch.hpp>
@@ -42,9 +43,10 @@ void print_and_check(const std::vector<ValidationRow>& rows) {
 TEST_CASE("Standing wave in front of a solid caisson (paper 2.2), shortened", "[validation][waves][slow]") {
   CaseConfig config = load_preset(preset_directory() + "/validation-standing-wave.toml");
   config.sph.dp_m = 0.02;
-  config.time.duration_s = 12.0;
-  config.analysis.window_start_s = 9.6;  // three periods after the reflection passed the gauges
-  config.analysis.window_end_s = 12.0;
+  // Three periods inside the transient-free 9.70-13.26 s that validate checks the window against.
+  config.time.duration_s = 12.4;
+  config.analysis.window_start_s = 10.0;
+  config.analysis.window_end_s = 12.4;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_standing_wave";
   print_and_check(validate_standing_wave(config, dir.string(), coarse_tolerances(), true));
 }
@@ -52,9 +54,9 @@ TEST_CASE("Standing wave in front of a solid caisson (paper 2.2), shortened", "[
 TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[validation][waves][slow]") {
   CaseConfig config = load_preset(preset_directory() + "/validation-wall-pressure.toml");
   config.sph.dp_m = 0.02;
-  config.time.duration_s = 12.0;
-  config.analysis.window_start_s = 9.0;
-  config.analysis.window_end_s = 12.0;
+  // The preset's four periods, after the standing wave formed at the face and its front settled,
+  // before the paddle's answer to the reflection arrives (6.16-11.49 s).
+  config.time.duration_s = 11.4;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
   // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
   // read 24-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
@@ -95,4 +97,50 @@ TEST_CASE("Progressive wave on a beach: the paddle's height and its loss along t
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.progressive_decay_per_metre = 0.10;
   print_and_check(validate_progressive_wave(config, dir.string(), tolerances, true));
+}
+
+TEST_CASE("The 2.2 standing wave in a closed tank follows fully nonlinear potential flow", "[validation][waves][slow]") {
+  // `flumelab validate --case sloshing` at dp = 0.02 m (A/dp = 4): the first sloshing mode of a
+  // 0.46 m tank (k A = 0.55, 2H of the 2.2 wave) against the same start in fully nonlinear potential
+  // flow, five periods. Measured at this dp: surface range -5.4 %, period +0.84 %, wall pressures
+  // -7.1 / -4.8 / -1.9 % at z = 0.4 / 0.2 / 0 m (at dp = 0.01 m: -0.13 %, +0.19 %, -6.4 / -0.2 /
+  // +2.1 %, judged at 3 %, 1 % and 6 %). 8 %, 1.5 % and 10 % hold that and still fail the Riemann
+  // limiter's pressure dissipation at eta = 1 (range -18.9 %, pressures -11 / -23 / -23 %).
+  CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
+  config.sph.dp_m = 0.02;
+  WaveValidationTolerances tolerances;
+  tolerances.antinode_range = 0.08;
+  tolerances.sloshing_period = 0.015;
+  tolerances.nonlinear_pressure = 0.10;
+  const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_sloshing";
+  print_and_check(validate_sloshing_tank(config, dir.string(), tolerances, true));
+  // The same tank with the limiter's dissipation (eta = 1, the default before): the wave decays.
+  config.sph.riemann_limiter_eta = 1.0;
+  const auto damped = validate_sloshing_tank(config, dir.string() + "_eta1", tolerances, true);
+  const ValidationRow& range = damped.front();
+  std::printf("with eta = 1: %s %.4f m against %.4f m (%.1f %%)\n", range.quantity.c_str(), range.ours, range.theory,
+              100.0 * (range.ours / range.theory - 1.0));
+  CHECK(range.ours / range.theory - 1.0 < -0.12);
+}
+
+TEST_CASE("validate --reuse measures a finished run again when only the analysis differs", "[validation]") {
+  // A tiny still tank (dp = 0.05 m, 0.1 s): run once, then ask again with another analysis window
+  // (reused: the same run's summary) and with another Courant number (run again).
+  CaseConfig config = load_preset(preset_directory() + "/hydrostatic.toml");
+  config.sph.dp_m = 0.05;
+  config.time.duration_s = 0.1;
+  const std::string dir = (std::filesystem::temp_directory_path() / "flumelab_test_reuse").string();
+  std::filesystem::remove_all(dir);
+  run_or_reuse(config, dir, true, false);
+  const std::string first = read_run_file(dir, "summary.json");
+  REQUIRE(!first.empty());
+  CaseConfig measured_otherwise = config;
+  measured_otherwise.analysis.window_start_s = 0.05;
+  measured_otherwise.analysis.window_end_s = 0.1;
+  run_or_reuse(measured_otherwise, dir, true, true);
+  CHECK(read_run_file(dir, "summary.json") == first);  // not run again (its wall time would differ)
+  CaseConfig simulated_otherwise = config;
+  simulated_otherwise.sph.cfl = 0.3;
+  run_or_reuse(simulated_otherwise, dir, true, true);
+  CHECK(read_run_file(dir, "preset.toml").find("cfl = 0.29999") != std::string::npos);
 }

@@ -176,3 +176,26 @@ TEST_CASE("Nonlinear tank: bad input is refused", "[wave-theory]") {
   CHECK_THROWS_AS(nonlinear_standing_wave_wall_pressure(make_linear_wave(1.0, 0.0, 0.4), {0.0}, 1000.0),
                   std::invalid_argument);
 }
+
+TEST_CASE("Nonlinear tank: gauges anywhere read the cosine series through the surface", "[wave-theory]") {
+  // Exact: at the walls and at the centre a gauge reads the series' own point values; in between,
+  // the small first mode a cos(k x) cos(omega t) (a = 0.1 mm, second order below 1e-3 of it).
+  NonlinearTankSetup setup = tank(1e-4, 16, 8);
+  const double L = setup.length, k = M_PI / L;
+  setup.gauge_positions = {L, 0.5 * L, 0.0, 0.2 * L};
+  const NonlinearTankRecord r = simulate_nonlinear_tank(setup, {}, 1.0, 0.01);
+  double wall = 0.0, centre = 0.0, shape = 0.0;
+  for (std::size_t n = 0; n < r.time.size(); ++n) {
+    wall = std::max(wall, std::abs(r.gauge_elevation[0][n] - r.right_wall_elevation[n]));
+    centre = std::max(centre, std::abs(r.gauge_elevation[1][n] - r.centre_elevation[n]));
+    // The first mode a cos(k x): 0.2 L reads cos(0.2 pi) of the left wall.
+    shape = std::max(shape, std::abs(r.gauge_elevation[3][n] - r.gauge_elevation[2][n] * std::cos(k * 0.2 * L)));
+  }
+  std::printf("nonlinear tank gauges: |wall - series| %.2e m, |centre - series| %.2e m, |0.2 L - cos shape| %.2e m\n",
+              wall, centre, shape);
+  CHECK(wall < 1e-12);
+  CHECK(centre < 1e-12);
+  CHECK(shape < 2e-7);  // 0.2 % of a: the second-order part
+  setup.gauge_positions = {L + 0.01};
+  CHECK_THROWS_AS(simulate_nonlinear_tank(setup, {}, 0.1, 0.01), std::invalid_argument);
+}
