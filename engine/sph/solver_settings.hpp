@@ -23,7 +23,7 @@ struct SphSettings {
   Real coefsound = 10.0;                    // c0 = coefsound * sqrt(g * reference depth)
   Real cfl = 0.4;                           // acoustic Courant number (0.4 h/c = 0.8 dp/c at h = 2 dp)
   RiemannLimiter riemann_limiter = RiemannLimiter::low_dissipation;
-  Real riemann_limiter_eta = 1.0;           // Zhang et al. (2017) use 3; 1 keeps the waves (measured)
+  Real riemann_limiter_eta = 0.0;           // Zhang et al. (2017) use 3; any eta > 0 damps steep standing waves (README)
   Real riemann_velocity_dissipation = 0.2;  // weight of the pressure jump in U* (density diffusion); 1 = full
   KernelCorrection kernel_correction = KernelCorrection::momentum;
   int density_filter_interval = 30;         // steps between Shepard filters; 0 = off
