@@ -204,7 +204,12 @@ struct Envelope {
   std::vector<double> distance, range;
 };
 
-Envelope gauge_line_envelope(const CaseConfig& config, const ProbeSeries& gauges, double face, double start, double end) {
+// `per_period`: the mean of each period's own range instead, which a slow drift of the phase over a
+// long window does not lower (the 40-period case averages ten periods of a standing wave whose
+// phase wanders as the paddle and the face trade reflections; phase averaging read its periods
+// 10-20 at 0.91 of 2H where each period's range is 1.0-1.1).
+Envelope gauge_line_envelope(const CaseConfig& config, const ProbeSeries& gauges, double face, double start, double end,
+                             bool per_period = false) {
   Envelope e;
   for (const ProbeSpec& probe : config.probes) {
     if (probe.kind != ProbeKind::wave_gauge_line) continue;
@@ -212,7 +217,8 @@ Envelope gauge_line_envelope(const CaseConfig& config, const ProbeSeries& gauges
       const std::vector<double>* eta = gauges.column(wave_gauge_line_column(probe, x));
       if (!eta) continue;
       e.distance.push_back(face - x);
-      e.range.push_back(phase_averaged_range(gauges.columns.at(0), *eta, config.wavemaker.period_s, start, end));
+      e.range.push_back(per_period ? mean_period_range(gauges.columns.at(0), *eta, config.wavemaker.period_s, start, end)
+                                   : phase_averaged_range(gauges.columns.at(0), *eta, config.wavemaker.period_s, start, end));
     }
   }
   return e;
@@ -323,12 +329,12 @@ std::vector<ValidationRow> validate_long_standing_wave(const CaseConfig& config,
                                            config.physics.gravity_m_s2);
   auto antinode_ranges = [&](double start, double end) {
     std::vector<double> ranges;
-    const Envelope envelope = gauge_line_envelope(config, gauges, layout.open_water_end_x, start, end);
+    const Envelope envelope = gauge_line_envelope(config, gauges, layout.open_water_end_x, start, end, true);
     for (int n = 1; n <= 3; ++n) {
       if (!envelope.distance.empty())
         ranges.push_back(envelope_extreme(envelope, n * 0.5 * wave.length, 0.25 * wave.length, true).first);
       else
-        ranges.push_back(phase_averaged_range(time, column(gauges, "G" + std::to_string(2 * n) + "_eta_m"), period, start, end));
+        ranges.push_back(mean_period_range(time, column(gauges, "G" + std::to_string(2 * n) + "_eta_m"), period, start, end));
     }
     return ranges;
   };

@@ -77,19 +77,23 @@ TEST_CASE("Sloshing tank: energy budget with and without viscosity", "[energy][s
     previous_dissipation = viscous[k].budget.viscous_dissipation;
   }
   std::printf("highest dynamic/initial: %.4f without correction, %.4f with CSPM\n", highest_plain, highest_cspm);
-  // Without the correction the scheme never adds energy: measured at most 1.0002 (time
-  // integration); 0.2 % allowed. With CSPM the swing measured 1.016 at a quarter period; 3 % allowed.
-  CHECK(highest_plain <= 1.002);
-  CHECK(highest_cspm <= 1.03);
+  // Without the correction and without the Riemann limiter's pressure dissipation (eta = 0, the
+  // default since stop 20) the scheme gains 0.49 % in the first quarter period (time integration
+  // and the density filter; with eta = 1 it was 0.02 %) and then loses (0.965 after two periods);
+  // 0.8 % allowed. With CSPM, whose corrected gradient is not antisymmetric between a pair, the
+  // energy rises to 1.037 after two periods (1.016 with eta = 1, whose dissipation hid it); 5 %
+  // allowed, so that a correction adding twice that fails.
+  CHECK(highest_plain <= 1.008);
+  CHECK(highest_cspm <= 1.05);
   const double final_inviscid = (inviscid.back().budget.mechanical_total() - rest.back().budget.mechanical_total()) / initial;
   const double final_viscous = (viscous.back().budget.mechanical_total() - rest.back().budget.mechanical_total()) / initial;
   const double dissipated = viscous.back().budget.viscous_dissipation / initial;
   std::printf("after two periods: alpha=0 keeps %.3f, alpha=0.05 keeps %.3f, recorded viscous dissipation %.3f\n",
               final_inviscid, final_viscous, dissipated);
-  // The scheme's own dissipation (low-dissipation Riemann limiter, density filter) at d/dp = 20:
-  // measured 0.979 kept after two periods; the tolerance allows 0.95.
+  // The scheme's own dissipation and CSPM's gain at d/dp = 20: measured 1.037 after two periods
+  // (0.979 with eta = 1); 0.95-1.05 allowed.
   CHECK(final_inviscid > 0.95);
-  CHECK(final_inviscid <= 1.03);
+  CHECK(final_inviscid <= 1.05);
   // Viscosity removed energy, and the budget accounts for it: the viscous run's deficit against the
   // inviscid run equals the recorded dissipation within 30 % of it.
   REQUIRE(dissipated > 0.02);

@@ -61,9 +61,9 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
   // read 24-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
   // still-water level); 50 % still catches a missing wave. Against the fully nonlinear reference the
-  // same run is measured +2.1 / -2.5 / -4.4 % off at z = 0.4 / 0.2 / 0 m; 10 % tells it from linear
-  // theory's answer at the still-water level (52 % above the reference) and from a missing
-  // reflection (about half).
+  // full-length case at this dp reads +1.9 / +2.0 / +4.9 % at z = 0.4 / 0.2 / 0 m (7.4-11.4 s,
+  // eta = 0); 10 % tells it from linear theory's answer at the still-water level (52 % above the
+  // reference) and from a missing reflection (about half).
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
   tolerances.nonlinear_pressure = 0.10;
@@ -73,10 +73,11 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
 TEST_CASE("Forty periods of the standing wave keep their antinodes and the water's area, shortened",
           "[validation][waves][slow]") {
   // `flumelab validate --case standing-wave-40` at dp = 0.02 m (H/dp = 4). The full case at dp =
-  // 0.01 m is judged at 3 % and 0.5 % (measured 2.1 % and +0.23 %); at this resolution twice that
-  // (measured 2.2 % and +0.51 %): a standing wave that decays or grows by a tenth between periods
-  // 10-20 and 30-40, or water that swells by 1 % (the plain density filter gave -12.5 % and +2.45 %
-  // here), still fails.
+  // 0.01 m is judged at 3 % and 0.5 % (measured -3.8 % and +0.30 % with the Riemann limiter at
+  // eta = 0, 2.1 % and +0.23 % with eta = 1); at this resolution twice that (measured -2.8 % and
+  // +0.59 %, eta = 1: 2.2 % and +0.51 %): a standing wave that decays or grows by a tenth between
+  // periods 10-20 and 30-40, or water that swells by 1 % (the plain density filter gave -12.5 % and
+  // +2.45 % here), still fails.
   CaseConfig config = load_preset(preset_directory() + "/validation-standing-wave.toml", {"time.duration_s=32"});
   config.sph.dp_m = 0.02;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_standing_wave_40";
