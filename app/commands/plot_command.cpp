@@ -274,7 +274,7 @@ int plot_command(const PlotOptions& options) {
                                       maximum / 1000.0, 1));
             if (const std::optional<double> wave_pressure = at_height(nonlinear, probe->z_m)) {
               const double exact = *wave_pressure + still_water;
-              series.push_back(constant("fully nonlinear max = " + format_value(exact / 1000.0) + " kPa", time,
+              series.push_back(constant("fully nonlinear max (range 2H) = " + format_value(exact / 1000.0) + " kPa", time,
                                         exact / 1000.0, 2));
             }
           }

@@ -397,12 +397,38 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
       pressure_probes.push_back(probe);
       heights.push_back(probe.z_m);
     }
+  // The standing wave the flume made at the face (the gauge nearest to it, within L/20), as the
+  // phase-averaged range over the window. A steep train does not make a range of 2H there: the
+  // incident and the reflected wave steepen each other (the note of stop 21: a higher-order
+  // spectral model of the 2.3 train reflecting at a wall gives 1.055 x 2 H_I at the wall; this
+  // flume reads 1.054 x 2 H_I at dp = 0.01 m). The pressure is judged against the exact standing
+  // wave of the range the flume made, which tells a pressure error from a wave-height error.
+  const FlumeLayout layout = flume_layout(config);
+  auto from_face = [&](const ProbeSpec& probe) {
+    std::string problem;
+    return std::abs(probe_x(probe, layout, &problem) - layout.open_water_end_x);
+  };
+  const ProbeSpec* face_gauge = nullptr;
+  for (const auto& probe : config.probes)
+    if (probe.kind == ProbeKind::wave_gauge && from_face(probe) < wave.length / 20.0 &&
+        (!face_gauge || from_face(probe) < from_face(*face_gauge)))
+      face_gauge = &probe;
+  double face_range = std::nan("");
+  if (face_gauge) {
+    const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+    face_range = phase_averaged_range(gauges.columns.at(0), column(gauges, face_gauge->name + "_eta_m"), wave.period,
+                                      start, end);
+  }
   const NonlinearWallPressure nonlinear = nonlinear_standing_wave_wall_pressure(wave, heights, rho0);
+  const bool judge_measured_wave = std::isfinite(face_range) && face_range > 0.0;
+  LinearWave measured_wave = wave;
+  if (judge_measured_wave) measured_wave.height = 0.5 * face_range;
+  const NonlinearWallPressure at_face =
+      judge_measured_wave ? nonlinear_standing_wave_wall_pressure(measured_wave, heights, rho0) : nonlinear;
   std::vector<ValidationRow> rows;
   {
     // The pressures and the face gauge are measured at the face: after the standing wave formed
     // there, before the paddle's answer to the reflection arrives.
-    const FlumeLayout layout = flume_layout(config);
     const TimeWindow formed = standing_wave_window(wave_train_travel(config, layout, wave), 0.0, wave.length / 20.0);
     rows.push_back(window_row(name, config, {formed.start + front_margin(wave), formed.end - front_margin(wave)}));
   }
@@ -434,13 +460,22 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
     std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (linear, kPa)", probe.z_m);
     ValidationRow linear = row(name, quantity, theory, paper_value, ours, tol.pressure);
     rows.push_back(report_only(linear));
-    // The same standing wave (wall range 2H, period T) without the small-amplitude assumption:
-    // fully nonlinear potential flow, the exact inviscid answer the SPH should reproduce.
+    // The standing wave linear theory assumes (wall range 2H, period T) without the small-amplitude
+    // assumption: fully nonlinear potential flow. Judged where no gauge measured the face's range.
     const double exact = nonlinear.maximum_wave_pressure[m] / 1000.0;
-    std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (fully nonlinear, kPa)", probe.z_m);
+    std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (fully nonlinear, range 2H, kPa)", probe.z_m);
     ValidationRow e = row(name, quantity, exact, std::nan(""), ours, tol.nonlinear_pressure);
     e.reference = "fully nonlinear potential flow";
-    rows.push_back(e);
+    rows.push_back(judge_measured_wave ? report_only(e) : e);
+    if (judge_measured_wave) {
+      // The exact standing wave of the range the flume made at its face: the judged pressure.
+      std::snprintf(quantity, sizeof quantity, "max wave pressure z=%.1f m (fully nonlinear, face's range, kPa)",
+                    probe.z_m);
+      ValidationRow f = row(name, quantity, at_face.maximum_wave_pressure[m] / 1000.0, std::nan(""), ours,
+                            tol.nonlinear_pressure);
+      f.reference = "fully nonlinear potential flow";
+      rows.push_back(f);
+    }
     // Second-order theory (Longuet-Higgins 1950): close to the nonlinear answer at depth, where its
     // double-frequency pressure does not decay; at the still-water level, 0.1 m under the crest, the
     // Stokes expansion no longer converges. Reported, not judged.
@@ -467,26 +502,9 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
   // The standing wave the flume made at the face (the gauge nearest to it, within L/20): the
   // references assume a range of 2H there. Reported, not judged: it tells a pressure error from a
   // wave-height error.
-  const FlumeLayout layout = flume_layout(config);
-  auto from_face = [&](const ProbeSpec& probe) {
-    std::string problem;
-    return std::abs(probe_x(probe, layout, &problem) - layout.open_water_end_x);
-  };
-  const ProbeSpec* face_gauge = nullptr;
-  for (const auto& probe : config.probes)
-    if (probe.kind == ProbeKind::wave_gauge && from_face(probe) < wave.length / 20.0 &&
-        (!face_gauge || from_face(probe) < from_face(*face_gauge)))
-      face_gauge = &probe;
   if (face_gauge) {
-    const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
-    const std::vector<double> average = phase_averaged_record(gauges.columns.at(0),
-                                                              column(gauges, face_gauge->name + "_eta_m"), wave.period,
-                                                              start, end);
-    const double range = average.empty() ? std::nan("")
-                                          : *std::max_element(average.begin(), average.end()) -
-                                                *std::min_element(average.begin(), average.end());
     ValidationRow r = row(name, "surface range at the face (" + face_gauge->name + ", phase-averaged) / 2H", 1.0,
-                          std::nan(""), range / (2.0 * wave.height), 1.0);
+                          std::nan(""), face_range / (2.0 * wave.height), 1.0);
     r.reference = "theory: full reflection";
     rows.push_back(report_only(r));
   }

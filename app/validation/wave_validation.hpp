@@ -43,8 +43,10 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
 std::vector<ValidationRow> validate_long_standing_wave(const CaseConfig& config, const std::string& run_directory,
                                                        const WaveValidationTolerances& tolerances, bool quiet,
                                                        bool reuse = false);
-// `reference`, if given, receives the fully nonlinear maxima it judged against (height above the bed
-// m, Pa), for the charts.
+// `reference`, if given, receives the fully nonlinear maxima of the standing wave of range 2H (height
+// above the bed m, Pa), for the charts (which `flumelab plot` draws alone too). Where a gauge at the
+// face measured the standing wave's range, the rows judge against the exact standing wave of that
+// range instead, and report the range-2H maxima.
 std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tolerances, bool quiet,
                                                   bool reuse = false,

@@ -60,10 +60,11 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_wall_pressure";
   // Linear theory does not hold for this steep standing wave (k a = 0.43 at the wall): the SPH maxima
   // read 24-34 % below it at dp = 0.02 m, as the fully nonlinear potential flow does (34 % at the
-  // still-water level); 50 % still catches a missing wave. Against the fully nonlinear reference the
-  // full-length case at this dp reads +1.9 / +2.0 / +4.9 % at z = 0.4 / 0.2 / 0 m (7.4-11.4 s,
-  // eta = 0); 10 % tells it from linear theory's answer at the still-water level (52 % above the
-  // reference) and from a missing reflection (about half).
+  // still-water level); 50 % still catches a missing wave. The judged reference is the exact
+  // standing wave of the range the face gauge measured: the full-length case at this dp reads +0.8 /
+  // -0.8 / +1.4 % at z = 0.4 / 0.2 / 0 m (7.4-11.4 s, eta = 0; +1.9 / +2.0 / +4.9 % against the
+  // range-2H wave, reported); 10 % tells it from linear theory's answer at the still-water level
+  // (52 % above the reference) and from a missing reflection (about half).
   WaveValidationTolerances tolerances = coarse_tolerances();
   tolerances.pressure = 0.50;
   tolerances.nonlinear_pressure = 0.10;
