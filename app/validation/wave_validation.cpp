@@ -547,15 +547,6 @@ std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, c
 
 namespace {
 
-// Up-crossings of a record through `level` (linear interpolation between samples).
-std::vector<double> up_crossings(const std::vector<double>& time, const std::vector<double>& values, double level) {
-  std::vector<double> crossings;
-  for (std::size_t n = 1; n < values.size(); ++n)
-    if (values[n - 1] < level && values[n] >= level)
-      crossings.push_back(time[n - 1] + (level - values[n - 1]) / (values[n] - values[n - 1]) * (time[n] - time[n - 1]));
-  return crossings;
-}
-
 // A standing-wave record's periods: the mean period and mean crest-to-trough range of the first
 // `periods` whole periods between up-crossings of the record's mean, and the mean crest.
 struct PeriodStatistics {
@@ -568,7 +559,8 @@ PeriodStatistics period_statistics(const std::vector<double>& time, const std::v
   PeriodStatistics p;
   double mean = 0.0;
   for (const double v : values) mean += v / static_cast<double>(values.size());
-  const std::vector<double> crossings = up_crossings(time, values, mean);
+  std::vector<double> crossings;
+  for (const UpCrossing& c : up_crossings(time, values, mean)) crossings.push_back(c.time);
   const int whole = std::min(periods, static_cast<int>(crossings.size()) - 1);
   if (whole < 1) return p;
   double range = 0.0, crest = 0.0;

@@ -32,6 +32,15 @@ double mean_over_periods(const std::vector<double>& time, const std::vector<doub
 
 }  // namespace
 
+std::vector<UpCrossing> up_crossings(const std::vector<double>& time, const std::vector<double>& values, double level) {
+  std::vector<UpCrossing> crossings;
+  const std::size_t n = std::min(time.size(), values.size());
+  for (std::size_t k = 1; k < n; ++k)
+    if (values[k - 1] < level && values[k] >= level)
+      crossings.push_back({k, time[k - 1] + (level - values[k - 1]) / (values[k] - values[k - 1]) * (time[k] - time[k - 1])});
+  return crossings;
+}
+
 double mean_period_range(const std::vector<double>& time, const std::vector<double>& values, double period,
                          double start, double end) {
   return mean_over_periods(time, values, period, start, end, [](double lo, double hi) { return hi - lo; });

@@ -2,9 +2,19 @@
 // per-period range, the phase-averaged record, the peak of its Fourier series kept below the water
 // column's acoustic modes, and the loss of wave height along the flume.
 #pragma once
+#include <cstddef>
 #include <vector>
 
 namespace flumelab {
+
+// An up-crossing of a record through a level: the first sample at or above it after one below it,
+// and the time of the crossing interpolated linearly between the two samples.
+struct UpCrossing {
+  std::size_t index = 0;
+  double time = 0.0;
+};
+// Every up-crossing of `values` through `level`, in order.
+std::vector<UpCrossing> up_crossings(const std::vector<double>& time, const std::vector<double>& values, double level);
 
 // Relative loss per metre of a height H(x): -slope / H_line(x_first) of the least-squares line.
 double height_decay_per_metre(const std::vector<double>& x, const std::vector<double>& height);

@@ -1,6 +1,8 @@
 // Fully nonlinear potential flow in a rectangular tank, pseudospectral sigma-transform (Chern, Borthwick & Eatock Taylor 1999).
 #include "engine/waves/nonlinear_standing_wave.hpp"
 
+#include "engine/analysis/record_statistics.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -323,25 +325,6 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   return record;
 }
 
-namespace {
-
-// Windows [t_a, t_b) between successive up-crossings of `elevation` through zero.
-std::vector<std::pair<std::size_t, std::size_t>> up_crossing_windows(const std::vector<double>& elevation) {
-  std::vector<std::size_t> crossings;
-  for (std::size_t n = 1; n < elevation.size(); ++n)
-    if (elevation[n - 1] < 0.0 && elevation[n] >= 0.0) crossings.push_back(n);
-  std::vector<std::pair<std::size_t, std::size_t>> windows;
-  for (std::size_t m = 1; m < crossings.size(); ++m) windows.emplace_back(crossings[m - 1], crossings[m]);
-  return windows;
-}
-
-double crossing_time(const std::vector<double>& time, const std::vector<double>& elevation, std::size_t n) {
-  const double f = -elevation[n - 1] / (elevation[n] - elevation[n - 1]);
-  return time[n - 1] + f * (time[n] - time[n - 1]);
-}
-
-}  // namespace
-
 NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wave,
                                                             const std::vector<double>& heights_above_bed,
                                                             double density, int periods) {
@@ -362,7 +345,10 @@ NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wa
     const NonlinearTankRecord record =
         simulate_nonlinear_tank(setup, heights_above_bed, (periods + 1.5) * wave.period, wave.period / 200.0);
     const auto& eta = record.right_wall_elevation;
-    const auto windows = up_crossing_windows(eta);
+    // Whole periods between successive up-crossings of the wall's elevation through zero.
+    const std::vector<UpCrossing> crossings = up_crossings(record.time, eta, 0.0);
+    std::vector<std::pair<std::size_t, std::size_t>> windows;
+    for (std::size_t m = 1; m < crossings.size(); ++m) windows.emplace_back(crossings[m - 1].index, crossings[m].index);
     if (windows.size() < static_cast<std::size_t>(periods))
       throw std::runtime_error("nonlinear wall pressure: fewer wall periods than asked for");
     result = NonlinearWallPressure{};
@@ -382,9 +368,7 @@ NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wa
         result.maximum_wave_pressure[m] += largest / periods;
       }
     }
-    result.period = (crossing_time(record.time, eta, windows[periods - 1].second) -
-                     crossing_time(record.time, eta, windows[0].first)) /
-                    periods;
+    result.period = (crossings[periods].time - crossings[0].time) / periods;
     result.tank_length = setup.length;
     result.initial_velocity = setup.initial_velocity;
     result.iterations = iteration;

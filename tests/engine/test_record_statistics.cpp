@@ -109,3 +109,26 @@ TEST_CASE("Wave-height decay per metre: exact for a straight line, scale-free, z
   REQUIRE(std::isnan(height_decay_per_metre({1.0}, {1.0})));
 }
 
+
+TEST_CASE("Up-crossings of a sampled sine fall at its zeros", "[statistics]") {
+  // sin(2 pi t / T) - 0.5 crosses upwards at t = T/12 + n T; linear interpolation between samples
+  // T/50 apart errs by about (dt^2 / 8) |f''| / |f'| = 1.8e-4 T there (allowed: 1.5e-3 T).
+  const double period = 1.3;
+  std::vector<double> time, values;
+  for (int n = 0; n <= 250; ++n) {
+    time.push_back(n * period / 50.0);
+    values.push_back(std::sin(2.0 * 3.14159265358979323846 * time.back() / period) - 0.5);
+  }
+  const std::vector<UpCrossing> crossings = up_crossings(time, values, 0.0);
+  REQUIRE(crossings.size() == 5);
+  double worst = 0.0;
+  for (std::size_t m = 0; m < crossings.size(); ++m) {
+    const double exact = period / 12.0 + m * period;
+    worst = std::max(worst, std::abs(crossings[m].time - exact));
+    CHECK(time[crossings[m].index - 1] < exact);
+    CHECK(time[crossings[m].index] >= exact);
+  }
+  std::printf("up-crossings of a sine at 50 samples per period: worst time error %.2e s (%.1e T)\n", worst, worst / period);
+  CHECK(worst < 0.0015 * period);
+  CHECK(up_crossings(time, values, 2.0).empty());  // a level the record never reaches
+}
