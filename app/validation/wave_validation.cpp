@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
-#include <limits>
 
 namespace flumelab {
 
@@ -499,9 +498,7 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
       rows.push_back(report_only(r));
     }
   }
-  // The standing wave the flume made at the face (the gauge nearest to it, within L/20): the
-  // references assume a range of 2H there. Reported, not judged: it tells a pressure error from a
-  // wave-height error.
+  // The face gauge's range itself (above), reported against linear theory's 2H.
   if (face_gauge) {
     ValidationRow r = row(name, "surface range at the face (" + face_gauge->name + ", phase-averaged) / 2H", 1.0,
                           std::nan(""), face_range / (2.0 * wave.height), 1.0);
@@ -559,20 +556,20 @@ PeriodStatistics period_statistics(const std::vector<double>& time, const std::v
   PeriodStatistics p;
   double mean = 0.0;
   for (const double v : values) mean += v / static_cast<double>(values.size());
-  std::vector<double> crossings;
-  for (const UpCrossing& c : up_crossings(time, values, mean)) crossings.push_back(c.time);
+  const std::vector<UpCrossing> crossings = up_crossings(time, values, mean);
   const int whole = std::min(periods, static_cast<int>(crossings.size()) - 1);
   if (whole < 1) return p;
   double range = 0.0, crest = 0.0;
   for (int w = 0; w < whole; ++w) {
-    double high = -std::numeric_limits<double>::infinity(), low = std::numeric_limits<double>::infinity();
-    for (std::size_t n = 0; n < time.size(); ++n)
-      if (time[n] >= crossings[w] && time[n] < crossings[w + 1]) high = std::max(high, values[n]), low = std::min(low, values[n]);
-    range += (high - low) / whole;
-    crest += (high - mean) / whole;
+    // The samples of one period: from the first at or after its up-crossing to the next one's.
+    const auto first = values.begin() + static_cast<std::ptrdiff_t>(crossings[w].index);
+    const auto last = values.begin() + static_cast<std::ptrdiff_t>(crossings[w + 1].index);
+    const auto [low, high] = std::minmax_element(first, last);
+    range += (*high - *low) / whole;
+    crest += (*high - mean) / whole;
   }
-  p.period = (crossings[whole] - crossings[0]) / whole;
-  p.first_crossing = crossings[0];
+  p.period = (crossings[whole].time - crossings[0].time) / whole;
+  p.first_crossing = crossings[0].time;
   p.range = range;
   p.crest = crest;
   p.periods = whole;
@@ -617,9 +614,12 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
   const int periods = static_cast<int>(std::floor(config.time.duration_s / linear_period)) - 1;
   const std::string name = "standing wave in a closed tank (2.2)";
   std::vector<ValidationRow> rows;
+  std::vector<PeriodStatistics> sph_periods, reference_periods;  // per gauge
   for (std::size_t g = 0; g < probes.size(); ++g) {
-    const PeriodStatistics sph = period_statistics(time, column(gauges, probes[g]->name + "_eta_m"), periods);
-    const PeriodStatistics reference = period_statistics(exact.time, exact.gauge_elevation[g], periods);
+    sph_periods.push_back(period_statistics(time, column(gauges, probes[g]->name + "_eta_m"), periods));
+    reference_periods.push_back(period_statistics(exact.time, exact.gauge_elevation[g], periods));
+    const PeriodStatistics& sph = sph_periods.back();
+    const PeriodStatistics& reference = reference_periods.back();
     char quantity[128];
     const double distance = layout.tank_end_x - setup.gauge_positions[g];
     // Near a wall (an antinode) the range and period are judged; at the centre (the node) the
@@ -645,8 +645,8 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
   // gauge's whole periods, each record over its own periods.
   if (!pressure_probes.empty()) {
     const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
-    const PeriodStatistics sph = period_statistics(time, column(gauges, probes.front()->name + "_eta_m"), periods);
-    const PeriodStatistics reference = period_statistics(exact.time, exact.gauge_elevation.front(), periods);
+    const PeriodStatistics& sph = sph_periods.front();  // the first gauge's periods
+    const PeriodStatistics& reference = reference_periods.front();
     const int harmonics = acoustic_free_harmonics(config.sound_speed(), config.water.depth_m, reference.period);
     for (std::size_t m = 0; m < pressure_probes.size(); ++m) {
       std::vector<double> wave_pressure = column(pressure, pressure_probes[m]->name + "_p_Pa");

@@ -26,6 +26,7 @@ struct CosineGrid {
   Matrix second_derivative;  // values -> d2/dx2 at the points
   Matrix filter;             // values -> values with the highest modes damped
   Vector quadrature;         // trapezoid weights: exact for the cosine series up to mode 2N - 1
+  Matrix to_coefficients;    // values -> cosine coefficients c_n (type-I DCT)
 
   // The cosine series through the point values, at x = length / 2: sum_m c_m cos(m pi / 2).
   double value_at_centre(const Vector& values) const {
@@ -41,16 +42,10 @@ struct CosineGrid {
     return sum;
   }
 
-  // The cosine series through the point values at x = fraction * length, 0 <= fraction <= 1.
-  double value_at(const Vector& values, double fraction) const {
-    const int n = static_cast<int>(values.size()) - 1;
+  // The cosine series with coefficients c (to_coefficients * point values) at x = fraction * length.
+  static double series_at(const Vector& c, double fraction) {
     double sum = 0.0;
-    for (int m = 0; m <= n; ++m) {
-      const double eps = (m == 0 || m == n) ? 1.0 : 2.0;
-      double coefficient = 0.0;
-      for (int i = 0; i <= n; ++i) coefficient += ((i == 0 || i == n) ? 0.5 : 1.0) * values(i) * std::cos(pi * m * i / n);
-      sum += eps / n * coefficient * std::cos(pi * m * fraction);
-    }
+    for (int m = 0; m < c.size(); ++m) sum += c(m) * std::cos(pi * m * fraction);
     return sum;
   }
 
@@ -58,7 +53,8 @@ struct CosineGrid {
     x.resize(n + 1);
     for (int i = 0; i <= n; ++i) x(i) = length * i / n;
     // Discrete cosine transform (type I): c_n = (eps_n / N) sum_i w_i f_i cos(n pi i / N).
-    Matrix to_coefficients(n + 1, n + 1), cosine(n + 1, n + 1), sine(n + 1, n + 1);
+    to_coefficients.resize(n + 1, n + 1);
+    Matrix cosine(n + 1, n + 1), sine(n + 1, n + 1);
     for (int m = 0; m <= n; ++m) {
       const double eps = (m == 0 || m == n) ? 1.0 : 2.0;
       for (int i = 0; i <= n; ++i) {
@@ -275,8 +271,11 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
     record.time.push_back(time);
     record.right_wall_elevation.push_back(state.elevation(right));
     record.centre_elevation.push_back(x.value_at_centre(state.elevation));
-    for (std::size_t g = 0; g < setup.gauge_positions.size(); ++g)
-      record.gauge_elevation[g].push_back(x.value_at(state.elevation, setup.gauge_positions[g] / setup.length));
+    if (!setup.gauge_positions.empty()) {
+      const Vector coefficients = x.to_coefficients * state.elevation;
+      for (std::size_t g = 0; g < setup.gauge_positions.size(); ++g)
+        record.gauge_elevation[g].push_back(CosineGrid::series_at(coefficients, setup.gauge_positions[g] / setup.length));
+    }
     const double kinetic = 0.5 * rho * x.quadrature.dot(state.potential.cwiseProduct(rates.elevation_rate));
     const double potential = 0.5 * rho * g * x.quadrature.dot(state.elevation.cwiseAbs2());
     record.energy.push_back(kinetic + potential);
