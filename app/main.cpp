@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--out", validate.work_directory, "directory for the wave cases' run directories");
   validate_cmd->add_option("--case", validate.cases, "run only these cases (repeatable; default: all)")
       ->check(CLI::IsMember({"hydrostatic", "dam-break", "plate", "slot-drain", "progressive-wave", "standing-wave",
-                             "standing-wave-40", "sloshing", "wall-pressure"}));
+                             "standing-wave-40", "sloshing", "sloshing-40", "wall-pressure"}));
   validate_cmd->add_flag("--reuse", validate.reuse,
                          "measure finished wave-case runs already in --out whose preset.toml matches, without rerunning");
 

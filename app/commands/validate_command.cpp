@@ -152,6 +152,12 @@ int validate_command(const ValidateOptions& options) {
          [&](const CaseConfig& c, const std::string& run, PlotOptions&) {
            return validate_sloshing_tank(c, run, tolerances, quiet, options.reuse);
          }},
+        // The closed tank for 40 periods (32.8 s): what the scheme itself loses, against the
+        // inviscid reference, with no paddle to feed the wave.
+        {"sloshing-40", "validation-sloshing", "validation-sloshing-40", {"time.duration_s=32.8"},
+         [&](const CaseConfig& c, const std::string& run, PlotOptions&) {
+           return validate_long_sloshing_tank(c, run, tolerances, quiet, options.reuse);
+         }},
         {"wall-pressure", "validation-wall-pressure", "validation-wall-pressure", {},
          [&](const CaseConfig& c, const std::string& run, PlotOptions& plot) {
            return validate_wall_pressure(c, run, tolerances, quiet, options.reuse, &plot.nonlinear_wall_pressure);

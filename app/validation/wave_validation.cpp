@@ -98,6 +98,31 @@ WaveTrainTravel wave_train_travel(const CaseConfig& config, const FlumeLayout& l
 // A quarter period off each end of a window between two arrivals: the fronts are not sharp.
 double front_margin(const LinearWave& wave) { return 0.25 * wave.period; }
 
+// The water's area under its free surface (energy.csv) over [start, end] against the run's start,
+// judged, and the particles' volume sum m/rho beside it, reported.
+void add_conservation_rows(std::vector<ValidationRow>& rows, const std::string& name, const std::string& run_directory,
+                           double start, double end, const WaveValidationTolerances& tol) {
+  const ProbeSeries energy = read_probe_csv(run_directory + "/energy.csv");
+  const std::vector<double>& time = energy.columns.at(0);
+  auto mean_over = [&](const std::vector<double>& values) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < time.size(); ++k)
+      if (time[k] >= start - 1e-9 && time[k] <= end + 1e-9 && std::isfinite(values[k])) sum += values[k], ++count;
+    return count ? sum / count : std::nan("");
+  };
+  const std::vector<double>& area = column(energy, "water_area_m2");
+  ValidationRow a =
+      row(name, "water area, last period / start", 1.0, std::nan(""), mean_over(area) / area.front(), tol.long_run_area);
+  a.reference = "the start (conserved)";
+  rows.push_back(a);
+  const std::vector<double>& volume = column(energy, "fluid_volume_m2");
+  ValidationRow v = row(name, "particle volume sum m/rho, last period / start", 1.0, std::nan(""),
+                        mean_over(volume) / volume.front(), tol.long_run_area);
+  v.reference = "the start (conserved)";
+  rows.push_back(report_only(v));
+}
+
 double gauge_x(const CaseConfig& config, const FlumeLayout& layout, const std::string& name) {
   for (const auto& probe : config.probes)
     if (probe.name == name) {
@@ -355,25 +380,7 @@ std::vector<ValidationRow> validate_long_standing_wave(const CaseConfig& config,
   rows.push_back(mean);
   // The water's area (energy.csv: under the free surface, paddle to caisson) over the last period
   // against the start, and the particles' volume sum.
-  const ProbeSeries energy = read_probe_csv(run_directory + "/energy.csv");
-  const std::vector<double>& energy_time = energy.columns.at(0);
-  auto last_period_mean = [&](const std::vector<double>& values) {
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t k = 0; k < energy_time.size(); ++k)
-      if (energy_time[k] >= late_end - period - 1e-9 && std::isfinite(values[k])) sum += values[k], ++count;
-    return count ? sum / count : std::nan("");
-  };
-  const std::vector<double>& area = column(energy, "water_area_m2");
-  ValidationRow a = row(name, "water area, last period / start", 1.0, std::nan(""), last_period_mean(area) / area.front(),
-                        tol.long_run_area);
-  a.reference = "the start (conserved)";
-  rows.push_back(a);
-  const std::vector<double>& volume = column(energy, "fluid_volume_m2");
-  ValidationRow v = row(name, "particle volume sum m/rho, last period / start", 1.0, std::nan(""),
-                        last_period_mean(volume) / volume.front(), tol.long_run_area);
-  v.reference = "the start (conserved)";
-  rows.push_back(report_only(v));
+  add_conservation_rows(rows, name, run_directory, late_end - period, late_end, tol);
   return rows;
 }
 
@@ -544,23 +551,24 @@ std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, c
 
 namespace {
 
-// A standing-wave record's periods: the mean period and mean crest-to-trough range of the first
-// `periods` whole periods between up-crossings of the record's mean, and the mean crest.
+// A standing-wave record's periods: the mean period and mean crest-to-trough range of `periods`
+// whole periods between up-crossings of the record's mean, after the first `skip`, and the mean crest.
 struct PeriodStatistics {
   double period = std::nan(""), range = std::nan(""), crest = std::nan("");
   double first_crossing = std::nan("");  // s, where the first whole period starts
   int periods = 0;
 };
 
-PeriodStatistics period_statistics(const std::vector<double>& time, const std::vector<double>& values, int periods) {
+PeriodStatistics period_statistics(const std::vector<double>& time, const std::vector<double>& values, int periods,
+                                   int skip = 0) {
   PeriodStatistics p;
   double mean = 0.0;
   for (const double v : values) mean += v / static_cast<double>(values.size());
   const std::vector<UpCrossing> crossings = up_crossings(time, values, mean);
-  const int whole = std::min(periods, static_cast<int>(crossings.size()) - 1);
+  const int whole = std::min(periods, static_cast<int>(crossings.size()) - 1 - skip);
   if (whole < 1) return p;
   double range = 0.0, crest = 0.0;
-  for (int w = 0; w < whole; ++w) {
+  for (int w = skip; w < skip + whole; ++w) {
     // The samples of one period: from the first at or after its up-crossing to the next one's.
     const auto first = values.begin() + static_cast<std::ptrdiff_t>(crossings[w].index);
     const auto last = values.begin() + static_cast<std::ptrdiff_t>(crossings[w + 1].index);
@@ -568,26 +576,22 @@ PeriodStatistics period_statistics(const std::vector<double>& time, const std::v
     range += (*high - *low) / whole;
     crest += (*high - mean) / whole;
   }
-  p.period = (crossings[whole].time - crossings[0].time) / whole;
-  p.first_crossing = crossings[0].time;
+  p.period = (crossings[skip + whole].time - crossings[skip].time) / whole;
+  p.first_crossing = crossings[skip].time;
   p.range = range;
   p.crest = crest;
   p.periods = whole;
   return p;
 }
 
-}  // namespace
-
-std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
-                                                  const WaveValidationTolerances& tol, bool quiet, bool reuse) {
+void check_sloshing_case(const CaseConfig& config) {
   if (!(config.water.sloshing_velocity_m_s > 0.0) || config.wavemaker.type != WavemakerType::none)
     throw std::runtime_error(config.case_info.name + ": the sloshing case needs water.sloshing_velocity_m_s > 0 and no wavemaker");
-  run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
-  const auto& time = gauges.columns.at(0);
-  const FlumeLayout layout = flume_layout(config);
-  // The same start in fully nonlinear potential flow: the tank's length on the lattice, the preset's
-  // depth and first-mode velocity, gauges where the SPH's are.
+}
+
+// The SPH tank's start in fully nonlinear potential flow: the tank's length on the lattice, the
+// preset's depth and first-mode velocity (the caller adds the gauges where the SPH's are).
+NonlinearTankSetup sloshing_reference_setup(const CaseConfig& config, const FlumeLayout& layout) {
   NonlinearTankSetup setup;
   setup.length = layout.tank_end_x;
   setup.depth = config.water.depth_m;
@@ -597,6 +601,19 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
   setup.x_modes = 24;  // as the wall-pressure reference: spectrally converged for the 2.2 wave
   setup.sigma_modes = 12;
   setup.steps_per_period = 200;
+  return setup;
+}
+
+}  // namespace
+
+std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
+                                                  const WaveValidationTolerances& tol, bool quiet, bool reuse) {
+  check_sloshing_case(config);
+  run_or_reuse(config, run_directory, quiet, reuse);
+  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const auto& time = gauges.columns.at(0);
+  const FlumeLayout layout = flume_layout(config);
+  NonlinearTankSetup setup = sloshing_reference_setup(config, layout);
   std::vector<const ProbeSpec*> probes, pressure_probes;
   std::vector<double> heights;
   for (const ProbeSpec& probe : config.probes)
@@ -664,6 +681,68 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
       rows.push_back(r);
     }
   }
+  return rows;
+}
+
+std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
+                                                       const WaveValidationTolerances& tol, bool quiet, bool reuse) {
+  check_sloshing_case(config);
+  const FlumeLayout layout = flume_layout(config);
+  NonlinearTankSetup setup = sloshing_reference_setup(config, layout);
+  // The antinode: the first wave gauge within a quarter of the tank of the right wall.
+  const ProbeSpec* gauge = nullptr;
+  for (const ProbeSpec& probe : config.probes)
+    if (!gauge && probe.kind == ProbeKind::wave_gauge &&
+        layout.tank_end_x - gauge_x(config, layout, probe.name) < 0.25 * layout.tank_end_x)
+      gauge = &probe;
+  if (!gauge)
+    throw std::runtime_error(config.case_info.name + ": the 40-period sloshing case needs a wave gauge within " +
+                             format_number(0.25 * layout.tank_end_x) + " m of the right wall");
+  const double k = std::acos(-1.0) / setup.length;  // the first mode: half a wave length across the tank
+  const double linear_period = 2.0 * std::acos(-1.0) / std::sqrt(setup.gravity * k * std::tanh(k * setup.depth));
+  if (config.time.duration_s < 41.0 * linear_period)
+    throw std::runtime_error(config.case_info.name + ": the 40-period sloshing case needs time.duration_s >= " +
+                             format_number(41.0 * linear_period) + " s (41 periods of " + format_number(linear_period) +
+                             " s)");
+  run_or_reuse(config, run_directory, quiet, reuse);
+  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const std::vector<double>& sph_eta = column(gauges, gauge->name + "_eta_m");
+  setup.gauge_positions = {gauge_x(config, layout, gauge->name)};
+  const NonlinearTankRecord exact = simulate_nonlinear_tank(setup, {}, config.time.duration_s, config.time.output_interval_s);
+  const std::string name = "standing wave in a closed tank, 40 periods (2.2)";
+  // Periods 10-20 and 30-40 (ten whole periods each, after the first 10 and 30 up-crossings): the
+  // inviscid reference keeps its range (its free higher modes make periods alternate by about 2 %),
+  // so what the SPH's ratio lacks of the reference's is the scheme's own loss, with no paddle,
+  // absorber or reflection feeding the wave.
+  const PeriodStatistics sph_early = period_statistics(gauges.columns.at(0), sph_eta, 10, 10);
+  const PeriodStatistics sph_late = period_statistics(gauges.columns.at(0), sph_eta, 10, 30);
+  const PeriodStatistics exact_early = period_statistics(exact.time, exact.gauge_elevation[0], 10, 10);
+  const PeriodStatistics exact_late = period_statistics(exact.time, exact.gauge_elevation[0], 10, 30);
+  if (sph_late.periods < 10 || exact_late.periods < 10)
+    throw std::runtime_error(run_directory + ": fewer than 40 whole periods at gauge " + gauge->name);
+  std::vector<ValidationRow> rows;
+  char where_text[64];
+  std::snprintf(where_text, sizeof where_text, "%s (%.3f m from the right wall)", gauge->name.c_str(),
+                layout.tank_end_x - setup.gauge_positions[0]);
+  const std::string where = where_text;
+  ValidationRow early = row(name, where + " surface range, periods 10-20 (m)", exact_early.range, std::nan(""),
+                            sph_early.range, tol.antinode_range);
+  early.reference = "fully nonlinear potential flow";
+  rows.push_back(report_only(early));
+  ValidationRow late = row(name, where + " surface range, periods 30-40 (m)", exact_late.range, std::nan(""),
+                           sph_late.range, tol.antinode_range);
+  late.reference = "fully nonlinear potential flow";
+  rows.push_back(report_only(late));
+  ValidationRow ratio = row(name, where + " range, periods 30-40 / 10-20", exact_late.range / exact_early.range,
+                            std::nan(""), sph_late.range / sph_early.range, tol.long_run_antinode);
+  ratio.reference = "fully nonlinear potential flow";
+  rows.push_back(ratio);
+  // Reported: a standing wave's period depends on its height, so a wave that lost height has its period.
+  ValidationRow period = row(name, where + " period, periods 30-40 (s)", exact_late.period, std::nan(""),
+                             sph_late.period, tol.sloshing_period);
+  period.reference = "fully nonlinear potential flow";
+  rows.push_back(report_only(period));
+  add_conservation_rows(rows, name, run_directory, config.time.duration_s - linear_period, config.time.duration_s, tol);
   return rows;
 }
 

@@ -67,5 +67,12 @@ std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, c
 std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tolerances, bool quiet,
                                                   bool reuse = false);
+// The same tank for 40 periods (time.duration_s >= 41 linear periods): the range at the wall gauge of
+// periods 30-40 against periods 10-20, judged against the inviscid reference's own ratio, the
+// period late in the run, and the water's area at the end. With no paddle or absorber to feed the
+// wave, this measures what the scheme itself loses over a run as long as the paper's study cases.
+std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config, const std::string& run_directory,
+                                                       const WaveValidationTolerances& tolerances, bool quiet,
+                                                       bool reuse = false);
 
 }  // namespace flumelab

@@ -125,6 +125,35 @@ TEST_CASE("The 2.2 standing wave in a closed tank follows fully nonlinear potent
   CHECK(range.ours / range.theory - 1.0 < -0.12);
 }
 
+TEST_CASE("Forty periods in a closed tank: the scheme's own loss against the inviscid reference, shortened",
+          "[validation][waves][slow]") {
+  // `flumelab validate --case sloshing-40` at dp = 0.02 m: the closed tank of the case above for
+  // 32.8 s. The reference keeps its range (periods 30-40 / 10-20 = 0.997: its free higher modes);
+  // what the SPH's ratio lacks is its own numerical loss, with no paddle to feed the wave. Measured:
+  // 0.725 here, 0.823 at dp = 0.01 m (judged at 3 % there, and failing: README, "Decisions"), water
+  // area +0.69 % (+0.33 %). This guards the reference (1 %) and the scheme against losing more
+  // than it does now: 0.68 is 6 % below the measured ratio, twice the +-3 % by which the tank's
+  // successive periods alternate; 1 % of area is twice the full case's limit.
+  CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml", {"time.duration_s=32.8"});
+  config.sph.dp_m = 0.02;
+  const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_sloshing_40";
+  WaveValidationTolerances tolerances;
+  tolerances.long_run_area = 0.01;
+  const auto rows = validate_long_sloshing_tank(config, dir.string(), tolerances, true);
+  std::printf("%s", format_validation_table(rows).c_str());
+  const auto find = [&](const std::string& part) {
+    const auto it = std::find_if(rows.begin(), rows.end(),
+                                 [&](const ValidationRow& r) { return r.quantity.find(part) != std::string::npos; });
+    REQUIRE(it != rows.end());
+    return *it;
+  };
+  const ValidationRow ratio = find("range, periods 30-40 / 10-20");
+  CHECK(std::abs(ratio.theory - 1.0) < 0.01);
+  CHECK(ratio.ours > 0.68);
+  CHECK(ratio.ours < ratio.theory * 1.03);  // no growth either
+  CHECK(!find("water area").failed());
+}
+
 TEST_CASE("validate --reuse measures a finished run again when only the analysis differs", "[validation]") {
   // A tiny still tank (dp = 0.05 m, 0.1 s): run once, then ask again with another analysis window
   // (reused: the same run's summary) and with another Courant number (run again).
