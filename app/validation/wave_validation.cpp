@@ -698,8 +698,7 @@ std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config,
   if (!gauge)
     throw std::runtime_error(config.case_info.name + ": the 40-period sloshing case needs a wave gauge within " +
                              format_number(0.25 * layout.tank_end_x) + " m of the right wall");
-  const double k = std::acos(-1.0) / setup.length;  // the first mode: half a wave length across the tank
-  const double linear_period = 2.0 * std::acos(-1.0) / std::sqrt(setup.gravity * k * std::tanh(k * setup.depth));
+  const double linear_period = first_mode_linear_period(setup);
   if (config.time.duration_s < 41.0 * linear_period)
     throw std::runtime_error(config.case_info.name + ": the 40-period sloshing case needs time.duration_s >= " +
                              format_number(41.0 * linear_period) + " s (41 periods of " + format_number(linear_period) +

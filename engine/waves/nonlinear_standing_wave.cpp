@@ -228,6 +228,11 @@ void require_positive(double value, const char* name) {
 
 }  // namespace
 
+double first_mode_linear_period(const NonlinearTankSetup& setup) {
+  const double k = pi / setup.length;
+  return 2.0 * pi / std::sqrt(setup.gravity * k * std::tanh(k * setup.depth));
+}
+
 NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, const std::vector<double>& wall_heights,
                                             double duration, double sample_interval) {
   require_positive(setup.length, "length");
@@ -242,7 +247,7 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
   const double g = setup.gravity, d = setup.depth, rho = setup.density;
   const double k = pi / setup.length;
   NonlinearTankRecord record;
-  record.linear_period = 2.0 * pi / std::sqrt(g * k * std::tanh(k * d));
+  record.linear_period = first_mode_linear_period(setup);
   const CosineGrid x(setup.x_modes, setup.length);
   const ChebyshevGrid s(setup.sigma_modes);
   const int right = setup.x_modes;

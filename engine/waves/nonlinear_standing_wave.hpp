@@ -50,6 +50,9 @@ struct NonlinearTankRecord {
   double linear_period = 0.0;                       // s, 2 pi / sqrt(g k tanh k d)
 };
 
+// The tank's first mode by linear theory: 2 pi / sqrt(g k tanh k d), k = pi / length (s).
+double first_mode_linear_period(const NonlinearTankSetup& setup);
+
 // Simulates `duration` seconds and samples every `sample_interval` (rounded to whole time steps).
 // Throws std::invalid_argument for a non-positive length, depth, gravity, density, duration or
 // interval, fewer than 8 x modes or 4 sigma modes, and std::runtime_error when the surface breaks
