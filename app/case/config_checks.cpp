@@ -22,6 +22,9 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
     problems.push_back({"water.depth_m", "water depth " + format_number(config.water.depth_m) +
                                              " m exceeds the wall height tank.height_m = " +
                                              format_number(config.tank.height_m) + " m"});
+  if (config.water.sloshing_mode != std::round(config.water.sloshing_mode))
+    problems.push_back({"water.sloshing_mode", "the sloshing mode " + format_number(config.water.sloshing_mode) +
+                                                   " is not a whole number; allowed 1, 2, ... 8"});
   if (config.water.column_width_m > config.tank.length_m)
     problems.push_back({"water.column_width_m", "the water column is wider than tank.length_m = " +
                                                     format_number(config.tank.length_m) + " m"});

@@ -122,9 +122,9 @@ FlumeCase::Parts FlumeCase::build_parts(const CaseConfig& config) {
   ParticleFields& p = out.particles;
   BodyRegistry bodies;
 
-  // Water at rest, each body filled to the still-water level; an optional first-mode sloshing
-  // velocity u = -U sin(kx) cosh(kz)/cosh(kd), w = U cos(kx) sinh(kz)/cosh(kd), k = pi/length.
-  const double k = M_PI / config.tank.length_m, u0 = config.water.sloshing_velocity_m_s;
+  // Water at rest, each body filled to the still-water level; an optional sloshing velocity
+  // u = -U sin(kx) cosh(kz)/cosh(kd), w = U cos(kx) sinh(kz)/cosh(kd), k = mode pi/length.
+  const double k = config.water.sloshing_mode * M_PI / config.tank.length_m, u0 = config.water.sloshing_velocity_m_s;
   for (const WaterBody& water : layout.water) {
     const std::vector<ColumnRow> rows = hydrostatic_rows(eos, g, water.level, dp);
     const int columns = static_cast<int>(std::lround((water.fill_end - water.x_begin) / dp));

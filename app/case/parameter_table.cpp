@@ -100,6 +100,9 @@ std::vector<ParameterSpec> make_table() {
       number<C>("water.sloshing_velocity_m_s", "Sloshing velocity", "m/s", 0.0, 10.0,
                 "amplitude of an initial first-mode sloshing velocity field (0 = water at rest)",
                 [](C& c) -> Real& { return c.water.sloshing_velocity_m_s; }),
+      number<C>("water.sloshing_mode", "Sloshing mode", "", 1.0, 8.0,
+                "which sloshing mode the initial velocity field has: k = mode pi / tank length (a whole number)",
+                [](C& c) -> Real& { return c.water.sloshing_mode; }),
 
       number<C>("physics.gravity_m_s2", "Gravity", "m/s^2", 0.0, 100.0, "gravitational acceleration (downwards)",
                 [](C& c) -> Real& { return c.physics.gravity_m_s2; }),
