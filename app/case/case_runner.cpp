@@ -4,6 +4,7 @@
 #include "app/case/energy_series.hpp"
 #include "app/case/parameters.hpp"
 #include "app/case/probe_series.hpp"
+#include "app/case/quoted_text.hpp"
 
 #include <omp.h>
 
@@ -78,10 +79,24 @@ CaseRunResult run_case(const CaseConfig& config, const std::string& run_director
         << ", \"sim_s\": " << result.summary.simulated_seconds << ", \"wall_s\": " << result.summary.wall_seconds
         << ", \"outputs\": " << result.summary.outputs << ", \"threads\": " << threads << ", \"scheme\": \""
         << choice_name("sph.scheme", config) << "\", \"last_dt\": " << result.last_dt;
+    // How often fluid was found behind a solid face and put back (0 in a sound run).
+    const auto& faces = simulation.solid_faces();
+    if (!faces.empty()) {
+      out << ", \"particles_returned\": {";
+      for (std::size_t f = 0; f < faces.size(); ++f)
+        out << (f ? ", " : "") << quoted_string(faces[f].name) << ": " << simulation.face_returns()[f];
+      out << "}";
+    }
     if (outputs) outputs->write_summary(out);
     out << "}\n";
   }
   directory.write_status("finished", "");
+  const auto& faces = simulation.solid_faces();
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (simulation.face_returns()[f] > 0)
+      std::fprintf(stderr, "note: %lld times a fluid particle was found among the %s's particles and put back in front "
+                           "of it (summary.json: particles_returned)\n",
+                   simulation.face_returns()[f], faces[f].name.c_str());
   return result;
 }
 

@@ -95,6 +95,20 @@ FlumeCase::FlumeCase(const CaseConfig& config, Parts parts)
       return surface_elevation(simulation, paddle_x + offset, scan);
     };
     simulation_.set_body_motion(body_index("paddle"), std::make_unique<PistonWavemaker>(piston_settings(config), gauge));
+    // The line of the paddle's first column (x = -dp/2 at rest, half a spacing behind its face) from
+    // the bottom of the bed to its top: a fluid particle behind it is among the paddle's particles.
+    // The paddle's lower corner slides on the bed with a seam of one spacing, and at dp = 0.005 m a
+    // squeezed particle went through it (README, "Decisions").
+    const double dp = layout_.lattice.dp, bed = layout_.lattice.boundary_layers * dp;
+    SolidFace face;
+    face.name = "paddle";
+    face.body = body_index("paddle");
+    face.point = Vec(-0.5 * dp, -bed);
+    face.normal = Vec(1.0, 0.0);
+    face.along_begin = 0.0;
+    face.along_end = bed + config.tank.height_m;
+    face.depth = bed;
+    simulation_.add_solid_face(face);
   }
 }
 

@@ -125,6 +125,35 @@ void Simulation::set_body_motion(int body, std::unique_ptr<BodyMotion> motion) {
   move_bodies(time_);
 }
 
+void Simulation::add_solid_face(SolidFace face) {
+  if (face.body < 0) throw std::invalid_argument("add_solid_face: body " + std::to_string(face.body) + " of face " + face.name);
+  face.normal.normalize();
+  faces_.push_back(std::move(face));
+  face_returns_.push_back(0);
+}
+
+// Fluid that got behind a face (through the seam under a paddle at fine dp, where nothing
+// dissipates the squeeze at its corner) is put back in front of it; each return is counted.
+void Simulation::return_particles_across_faces(Real time) {
+  ParticleFields& p = particles_;
+  const long long n = static_cast<long long>(p.size());
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    const SolidFace& face = faces_[f];
+    const BodyMotion* motion = body_motion(face.body);
+    const Vec point = face.point + (motion ? motion->displacement(time) : Vec::Zero());
+    const Vec face_velocity = motion ? motion->velocity(time) : Vec::Zero();
+    long long returned = 0;
+#pragma omp parallel for reduction(+ : returned) schedule(static)
+    for (long long k = 0; k < n; ++k) {
+      if (!is_fluid(p.kind[k])) continue;
+      if (return_across_face(p.position[k], p.velocity[k], point, face.normal, face.along_begin, face.along_end,
+                             face.depth, face_velocity))
+        ++returned;
+    }
+    face_returns_[f] += returned;
+  }
+}
+
 BodyMotion* Simulation::body_motion(int body) {
   return const_cast<BodyMotion*>(std::as_const(*this).body_motion(body));
 }
@@ -374,6 +403,7 @@ Real Simulation::step(Real time_limit) {
     viscous_dissipation_ -= dt * deterministic_sum(p.size(), [&](std::size_t k) { return p.viscous_power[k]; });
     wall_work_ += dt * deterministic_sum(p.size(), [&](std::size_t k) { return p.wall_power[k]; });
   });
+  if (!faces_.empty()) timers_.time(integration_phase, [&] { return_particles_across_faces(time_ + dt); });
   move_bodies(time_ + dt);
   prepare_pass(false);
   run_pass(false);      // also gathers the CSPM matrices for the next step
@@ -391,7 +421,10 @@ Real Simulation::step(Real time_limit) {
   if (interval > 0 && steps_ % interval == 0) timers_.time(filter_phase, [&] { apply_density_filter(); });
   const int shift_every = settings_.sph.shifting_interval;
   if (settings_.sph.shifting != ParticleShifting::none && shift_every > 0 && steps_ % shift_every == 0)
-    timers_.time(shifting_phase, [&] { shift_particles(dt * shift_every); });
+    timers_.time(shifting_phase, [&] {
+      shift_particles(dt * shift_every);
+      if (!faces_.empty()) return_particles_across_faces(time_);
+    });
   timers_.time(guard_phase, [&] { check_guards(); });
   for (auto& motion : motions_)
     if (motion) motion->advance(time_, *this);

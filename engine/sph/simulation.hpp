@@ -7,6 +7,7 @@
 #include "engine/sph/neighbour_search.hpp"
 #include "engine/sph/particle_fields.hpp"
 #include "engine/sph/phase_timers.hpp"
+#include "engine/sph/solid_face.hpp"
 #include "engine/sph/solver_settings.hpp"
 
 #include <memory>
@@ -37,6 +38,12 @@ class Simulation {
   void set_body_motion(int body, std::unique_ptr<BodyMotion> motion);
   BodyMotion* body_motion(int body);
   const BodyMotion* body_motion(int body) const;
+
+  // Declares a face no fluid particle may cross (solid_face.hpp): after each step a particle found
+  // behind it is mirrored back. Returns how many times that happened, per face, so far.
+  void add_solid_face(SolidFace face);
+  const std::vector<SolidFace>& solid_faces() const { return faces_; }
+  const std::vector<long long>& face_returns() const { return face_returns_; }
 
   // Advances one step; dt never carries the time past `time_limit`. Returns dt.
   Real step(Real time_limit);
@@ -88,6 +95,7 @@ class Simulation {
   void run_pass(bool momentum);               // momentum (eqs. 7-8) or continuity (eqs. 2, 10) pass
   void move_bodies(Real time);
   void shift_particles(Real dt);  // particle shifting (particle_shifting.hpp), standing for dt
+  void return_particles_across_faces(Real time);
   void check_guards() const;
   Real choose_time_step(Real time_limit);
 
@@ -117,6 +125,8 @@ class Simulation {
   Real wall_work_ = 0.0;
   Real max_acceleration_ = 0.0;
   ShiftCounts last_shift_;
+  std::vector<SolidFace> faces_;
+  std::vector<long long> face_returns_;
 };
 
 }  // namespace flumelab
