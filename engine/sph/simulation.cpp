@@ -126,7 +126,9 @@ void Simulation::set_body_motion(int body, std::unique_ptr<BodyMotion> motion) {
 }
 
 void Simulation::add_solid_face(SolidFace face) {
-  if (face.body < 0) throw std::invalid_argument("add_solid_face: body " + std::to_string(face.body) + " of face " + face.name);
+  if (face.body < 0 || !(face.depth > 0.0) || !(face.along_end > face.along_begin) || !(face.normal.norm() > 0.0))
+    throw std::invalid_argument("add_solid_face: face " + face.name + " needs a body >= 0, a normal, depth > 0 and "
+                                "along_end > along_begin");
   face.normal.normalize();
   faces_.push_back(std::move(face));
   face_returns_.push_back(0);

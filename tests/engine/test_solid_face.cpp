@@ -79,6 +79,9 @@ TEST_CASE("A fluid particle found among a wall's particles is returned in front 
   face.along_begin = 0.0;
   face.along_end = 20 * dp;
   face.depth = 4 * dp;
+  SolidFace flat = face;
+  flat.depth = 0.0;
+  REQUIRE_THROWS_AS(with.add_solid_face(flat), std::invalid_argument);  // a face without depth
   with.add_solid_face(face);
   with.step(1.0);
   std::printf("particle among the wall's first column after one step: x = %.5f m without the face, %.5f m with it "
