@@ -29,7 +29,7 @@ struct TankSection {
 struct WaterSection {
   Real depth_m = 0.4;             // still-water depth (height of the water column)
   Real column_width_m = 0.0;      // width of the water column at the left wall; 0 = the whole tank
-  Real sloshing_velocity_m_s = 0.0;  // amplitude of an initial first-mode sloshing velocity field
+  Real sloshing_velocity_m_s = 0.0;  // amplitude of an initial sloshing velocity field (mode below)
   Real sloshing_mode = 1.0;          // which sloshing mode: k = mode pi / tank length (a whole number)
 };
 

@@ -72,6 +72,7 @@ CaseRunResult run_case(const CaseConfig& config, const std::string& run_director
   result.fluid = simulation.fluid_count();
   result.boundary = simulation.boundary_count();
   result.last_dt = simulation.last_dt();
+  const auto& faces = simulation.solid_faces();
   {
     std::ofstream out(directory.file("summary.json"));
     out << "{\"particles\": " << result.particles << ", \"fluid\": " << result.fluid
@@ -80,7 +81,6 @@ CaseRunResult run_case(const CaseConfig& config, const std::string& run_director
         << ", \"outputs\": " << result.summary.outputs << ", \"threads\": " << threads << ", \"scheme\": \""
         << choice_name("sph.scheme", config) << "\", \"last_dt\": " << result.last_dt;
     // How often fluid was found behind a solid face and put back (0 in a sound run).
-    const auto& faces = simulation.solid_faces();
     if (!faces.empty()) {
       out << ", \"particles_returned\": {";
       for (std::size_t f = 0; f < faces.size(); ++f)
@@ -91,7 +91,6 @@ CaseRunResult run_case(const CaseConfig& config, const std::string& run_director
     out << "}\n";
   }
   directory.write_status("finished", "");
-  const auto& faces = simulation.solid_faces();
   for (std::size_t f = 0; f < faces.size(); ++f)
     if (simulation.face_returns()[f] > 0)
       std::fprintf(stderr, "note: %lld times a fluid particle was found among the %s's particles and put back in front "

@@ -78,6 +78,7 @@ struct FlumeCase::Parts {
   FlumeLayout layout;
   std::vector<std::string> bodies;
   ParticleFields particles;
+  std::vector<SolidFace> faces;  // faces fluid may not cross (the paddle's)
   Vec domain_min, domain_max;
 };
 
@@ -88,6 +89,7 @@ FlumeCase::FlumeCase(const CaseConfig& config, Parts parts)
       layout_(std::move(parts.layout)),
       bodies_(std::move(parts.bodies)),
       simulation_(config.solver_settings(), std::move(parts.particles), parts.domain_min, parts.domain_max) {
+  for (SolidFace& face : parts.faces) simulation_.add_solid_face(std::move(face));
   if (config.wavemaker.type == WavemakerType::piston) {
     const SurfaceScan scan = surface_scan(config);
     const double offset = config.wavemaker.absorption_gauge_offset_m;
@@ -95,20 +97,6 @@ FlumeCase::FlumeCase(const CaseConfig& config, Parts parts)
       return surface_elevation(simulation, paddle_x + offset, scan);
     };
     simulation_.set_body_motion(body_index("paddle"), std::make_unique<PistonWavemaker>(piston_settings(config), gauge));
-    // The line of the paddle's first column (x = -dp/2 at rest, half a spacing behind its face) from
-    // the bottom of the bed to its top: a fluid particle behind it is among the paddle's particles.
-    // The paddle's lower corner slides on the bed with a seam of one spacing, and at dp = 0.005 m a
-    // squeezed particle went through it (README, "Decisions").
-    const double dp = layout_.lattice.dp, bed = layout_.lattice.boundary_layers * dp;
-    SolidFace face;
-    face.name = "paddle";
-    face.body = body_index("paddle");
-    face.point = Vec(-0.5 * dp, -bed);
-    face.normal = Vec(1.0, 0.0);
-    face.along_begin = 0.0;
-    face.along_end = bed + config.tank.height_m;
-    face.depth = bed;
-    simulation_.add_solid_face(face);
   }
 }
 
@@ -189,6 +177,21 @@ FlumeCase::Parts FlumeCase::build_parts(const CaseConfig& config) {
                        piston ? ParticleKind::moving_wall : ParticleKind::wall);
       builder.add(at(end + layer, r), Vec(-1.0, 0.0), visibility::everywhere, "tank");
     }
+  if (piston) {
+    // The line of the paddle's first column (x = -dp/2 at rest, half a spacing behind its face) from
+    // the bottom of the bed to its top: a fluid particle behind it is among the paddle's particles.
+    // The paddle's lower corner slides on the bed with a seam of one spacing, and at dp = 0.005 m a
+    // squeezed particle went through it (README, "Decisions").
+    SolidFace face;
+    face.name = "paddle";
+    face.body = bodies.index("paddle");
+    face.point = Vec(-0.5 * dp, -layers * dp);
+    face.normal = Vec(1.0, 0.0);
+    face.along_begin = 0.0;
+    face.along_end = (layers + wall_rows) * dp;
+    face.depth = layers * dp;
+    out.faces.push_back(face);
+  }
   if (structure) structure->add_particles(builder);
 
   const double margin = (layers + 1) * dp;

@@ -98,7 +98,7 @@ std::vector<ParameterSpec> make_table() {
                 "width of the water column against the left wall; 0 fills the whole tank (dam break: a)",
                 [](C& c) -> Real& { return c.water.column_width_m; }),
       number<C>("water.sloshing_velocity_m_s", "Sloshing velocity", "m/s", 0.0, 10.0,
-                "amplitude of an initial first-mode sloshing velocity field (0 = water at rest)",
+                "amplitude of an initial sloshing velocity field of water.sloshing_mode (0 = water at rest)",
                 [](C& c) -> Real& { return c.water.sloshing_velocity_m_s; }),
       number<C>("water.sloshing_mode", "Sloshing mode", "", 1.0, 8.0,
                 "which sloshing mode the initial velocity field has: k = mode pi / tank length (a whole number)",
