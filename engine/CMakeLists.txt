@@ -8,6 +8,10 @@ file(GLOB FLUMELAB_ENGINE_SOURCES CONFIGURE_DEPENDS
 add_library(flumelab_engine STATIC ${FLUMELAB_ENGINE_SOURCES})
 target_include_directories(flumelab_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(flumelab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The engine's loops own the threads (OpenMP in the passes). Eigen's own OpenMP products (the
+# nonlinear tank's dense solves) ran one fully nonlinear reference 9 times slower when two test
+# processes shared two cores (spinning threads); single-threaded they take the same time either way.
+target_compile_definitions(flumelab_engine PUBLIC EIGEN_DONT_PARALLELIZE)
 target_compile_options(flumelab_engine PRIVATE -Wall -Wextra)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers for Eigen's
 # matrix-vector product (the least-squares fits of the reflection analysis, the dense solves of the
