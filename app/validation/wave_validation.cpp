@@ -159,8 +159,10 @@ ValidationRow window_row(const std::string& case_name, const CaseConfig& config,
 // part). A Goda-Suzuki first harmonic of a steep wave lies below its height (third-order Stokes: by
 // 3/8 (k a)^2, 2.4 % for the 2.2 wave) and is reported beside it. Measured in a window across the
 // paddle's answer to the reflection, as it was before, these rows read the absorber's start-up.
-void add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name, const CaseConfig& config,
-                       const std::string& run_directory, const WaveValidationTolerances& tol) {
+// Returns that first harmonic's height 2 a_I (m; NaN where A1-A2 have no two whole periods of the
+// incident wave alone).
+double add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name, const CaseConfig& config,
+                         const std::string& run_directory, const WaveValidationTolerances& tol) {
   const FlumeLayout layout = flume_layout(config);
   const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m,
                                            config.physics.gravity_m_s2);
@@ -188,8 +190,10 @@ void add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name
   const PairHeight a = pair_height("A1", "A2");
   rows.push_back(row(name, "incident H before the reflection (A1-A2, " + window_text(a.window) + ") / H", 1.0,
                      std::nan(""), a.height / target, tol.incident_height));
+  double first_harmonic_height = std::nan("");
   if (std::isfinite(a.height)) {
     const ReflectionReport goda = analyze_reflection(run_directory, config, {"A1", "A2"}, a.window.start, a.window.end);
+    first_harmonic_height = goda.two_gauge.incident_height;
     rows.push_back(report_only(row(name, "incident first harmonic 2 a_I (Goda-Suzuki, same window) / H", 1.0,
                                    std::nan(""), goda.two_gauge.incident_height / target, 1.0)));
     ValidationRow clean = zero_row(name, "reflected part in that window (Goda-Suzuki K_r, A1-A2)",
@@ -216,6 +220,7 @@ void add_incident_rows(std::vector<ValidationRow>& rows, const std::string& name
     rows.push_back(report_only(row(name, "reflection coefficient K_r (B1-B2, " + window_text(standing) + ")", 1.0,
                                    std::nan(""), r.two_gauge.reflection_coefficient, 1.0)));
   }
+  return first_harmonic_height;
 }
 
 }  // namespace
@@ -297,17 +302,42 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
   const TimeWindow formed = standing_wave_window(wave_train_travel(config, layout, wave), 0.0, farthest);
   const double margin = front_margin(wave);
   rows.push_back(window_row(name, config, {formed.start + margin, formed.end - margin}));
+  // The incident wave first: the antinodes are judged against what a full reflection makes of it.
+  std::vector<ValidationRow> incident;
+  const double incident_first_harmonic = add_incident_rows(incident, name, config, run_directory, tol);
+  // Linear theory's antinode range is 2H. The 2.2 wave is too steep for it: a full reflection keeps
+  // the free first harmonic a_I of the incident wave, and the fully nonlinear standing wave whose
+  // fundamental is 2 a_I has a wall range 8.5 % above 4 a_I (its first harmonic's bound cos 3kx
+  // part adds at the wall). So the antinodes are judged against that standing wave, of the incident
+  // first harmonic measured at A1-A2 before the reflection, and reported against 2H.
+  double antinode_target = two_h;
+  std::string antinode_reference = "linear theory";
+  if (std::isfinite(incident_first_harmonic) && incident_first_harmonic > 0.0) {
+    const NonlinearFullReflection exact = nonlinear_full_reflection(wave, 0.5 * incident_first_harmonic);
+    antinode_target = exact.surface_range;
+    antinode_reference = "fully nonlinear full reflection of the measured 2 a_I";
+    ValidationRow r = row(name, "fully nonlinear antinode range of the measured 2 a_I (m)", two_h, std::nan(""),
+                          exact.surface_range, 1.0);
+    rows.push_back(report_only(r));
+  }
+  auto antinode_row = [&](const std::string& quantity, double paper, double range) {
+    ValidationRow r = row(name, quantity, antinode_target, paper, range, tol.antinode_range);
+    r.reference = antinode_reference;
+    return r;
+  };
   int n = 1;
   for (const char* g : {"G2", "G4", "G6"}) {
     const double range = phase_averaged_range(time, column(gauges, std::string(g) + "_eta_m"), period, start, end);
-    ValidationRow r = row(name, std::string("antinode ") + g + " surface range (m)", two_h,
-                          std::string(g) == "G2" ? 0.158 : std::nan(""), range, tol.antinode_range);
+    ValidationRow r = antinode_row(std::string("antinode ") + g + " surface range (m)",
+                                   std::string(g) == "G2" ? 0.158 : std::nan(""), range);
     rows.push_back(judge_envelope ? report_only(r) : r);
     if (judge_envelope) {
       const auto [largest, at] = envelope_extreme(envelope, n * 0.5 * wave.length, 0.25 * wave.length, true);
       char quantity[96];
       std::snprintf(quantity, sizeof quantity, "antinode %d envelope maximum range (m)", n);
-      rows.push_back(row(name, quantity, two_h, n == 1 ? 0.158 : std::nan(""), largest, tol.antinode_range));
+      rows.push_back(antinode_row(quantity, n == 1 ? 0.158 : std::nan(""), largest));
+      std::snprintf(quantity, sizeof quantity, "antinode %d envelope maximum range / 2H", n);
+      rows.push_back(report_only(row(name, quantity, 1.0, std::nan(""), largest / two_h, 1.0)));
       std::snprintf(quantity, sizeof quantity, "antinode %d at distance from face / (n L/2)", n);
       rows.push_back(report_only(row(name, quantity, 1.0, std::nan(""), at / (n * 0.5 * wave.length), 1.0)));
     }
@@ -329,7 +359,7 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
     }
     ++n;
   }
-  add_incident_rows(rows, name, config, run_directory, tol);
+  rows.insert(rows.end(), incident.begin(), incident.end());
   return rows;
 }
 

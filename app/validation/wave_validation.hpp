@@ -10,7 +10,7 @@
 namespace flumelab {
 
 struct WaveValidationTolerances {
-  double antinode_range = 0.03;       // relative to 2H
+  double antinode_range = 0.03;       // relative to the fully nonlinear full reflection's range (2H unmeasured)
   double node_range = 0.15;           // node range / 2H must stay below this
   double incident_height = 0.05;      // relative to H
   double pressure = 0.06;             // relative to the linear-theory maxima (the paper's target)

@@ -226,6 +226,18 @@ void require_positive(double value, const char* name) {
     throw std::invalid_argument(std::string("nonlinear tank: ") + name + " must be positive, got " + std::to_string(value));
 }
 
+// One fixed-point step of the tank tunings: true when the tank's wall period is the wave's and the
+// tuned amplitude its target (0.1 % each); otherwise the tank's length and start velocity move
+// toward them.
+bool tank_tuned_or_retuned(NonlinearTankSetup& setup, const LinearWave& wave, double period, double amplitude_ratio) {
+  const double amplitude_error = amplitude_ratio - 1.0, period_error = period / wave.period - 1.0;
+  if (std::abs(amplitude_error) < 1e-3 && std::abs(period_error) < 1e-3) return true;
+  // A longer period needs a shorter tank: d omega / omega = (c_g / c) dk / k.
+  setup.length *= 1.0 - period_error / (wave.group_speed / wave.phase_speed);
+  setup.initial_velocity /= 1.0 + amplitude_error;
+  return false;
+}
+
 }  // namespace
 
 double first_mode_linear_period(const NonlinearTankSetup& setup) {
@@ -276,6 +288,7 @@ NonlinearTankRecord simulate_nonlinear_tank(const NonlinearTankSetup& setup, con
     record.time.push_back(time);
     record.right_wall_elevation.push_back(state.elevation(right));
     record.centre_elevation.push_back(x.value_at_centre(state.elevation));
+    record.first_mode_elevation.push_back(x.to_coefficients.row(1).dot(state.elevation));
     if (!setup.gauge_positions.empty()) {
       const Vector coefficients = x.to_coefficients * state.elevation;
       for (std::size_t g = 0; g < setup.gauge_positions.size(); ++g)
@@ -376,15 +389,68 @@ NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wa
     result.tank_length = setup.length;
     result.initial_velocity = setup.initial_velocity;
     result.iterations = iteration;
-    const double range_error = result.surface_range / target_range - 1.0;
-    const double period_error = result.period / wave.period - 1.0;
-    if (std::abs(range_error) < 1e-3 && std::abs(period_error) < 1e-3) return result;
-    // A longer period needs a shorter tank: d omega / omega = (c_g / c) dk / k.
-    const double ratio = wave.group_speed / wave.phase_speed;
-    setup.length *= 1.0 - period_error / ratio;
-    setup.initial_velocity /= 1.0 + range_error;
+    if (tank_tuned_or_retuned(setup, wave, result.period, result.surface_range / target_range)) return result;
   }
   throw std::runtime_error("nonlinear wall pressure: the tank did not converge to the wave's height and period");
+}
+
+namespace {
+
+// The amplitude of the first harmonic of `values` at angular frequency `omega` over the samples
+// [first, last) (whole periods: the rectangle rule is then exact for a periodic record).
+double harmonic_amplitude(const std::vector<double>& time, const std::vector<double>& values, std::size_t first,
+                          std::size_t last, double omega) {
+  double c = 0.0, s = 0.0;
+  for (std::size_t n = first; n < last; ++n) {
+    c += values[n] * std::cos(omega * time[n]);
+    s += values[n] * std::sin(omega * time[n]);
+  }
+  const double count = static_cast<double>(last - first);
+  return 2.0 * std::hypot(c, s) / count;
+}
+
+}  // namespace
+
+NonlinearFullReflection nonlinear_full_reflection(const LinearWave& wave, double incident_first_harmonic,
+                                                  int periods) {
+  if (!(incident_first_harmonic > 0.0))
+    throw std::invalid_argument("nonlinear full reflection: the incident first harmonic must be positive");
+  if (periods < 1) throw std::invalid_argument("nonlinear full reflection: at least one period is needed");
+  const double target = 2.0 * incident_first_harmonic;
+  NonlinearTankSetup setup;
+  setup.depth = wave.depth;
+  setup.gravity = wave.gravity;
+  setup.length = 0.5 * wave.length;
+  // Linear first mode: amplitude u0 tanh(k d) / omega at the walls.
+  setup.initial_velocity = target * wave.angular_frequency / std::tanh(wave.kd());
+  setup.x_modes = 24;  // as the wall-pressure reference: spectrally converged for the 2.2 / 2.3 waves
+  setup.sigma_modes = 12;
+  setup.steps_per_period = 200;
+  NonlinearFullReflection result;
+  for (int iteration = 1; iteration <= 10; ++iteration) {
+    const NonlinearTankRecord record = simulate_nonlinear_tank(setup, {}, (periods + 1.5) * wave.period, wave.period / 200.0);
+    const auto& eta = record.right_wall_elevation;
+    const std::vector<UpCrossing> crossings = up_crossings(record.time, eta, 0.0);
+    if (crossings.size() < static_cast<std::size_t>(periods) + 1)
+      throw std::runtime_error("nonlinear full reflection: fewer wall periods than asked for");
+    result = NonlinearFullReflection{};
+    for (int w = 0; w < periods; ++w) {
+      const std::size_t a = crossings[w].index, b = crossings[w + 1].index;
+      const auto [lowest, highest] = std::minmax_element(eta.begin() + a, eta.begin() + b);
+      result.surface_range += (*highest - *lowest) / periods;
+    }
+    result.period = (crossings[periods].time - crossings[0].time) / periods;
+    const double omega = 2.0 * pi / result.period;
+    const std::size_t first = crossings[0].index, last = crossings[periods].index;
+    result.wall_first_harmonic = harmonic_amplitude(record.time, eta, first, last, omega);
+    result.wall_third_harmonic = harmonic_amplitude(record.time, eta, first, last, 3.0 * omega);
+    result.fundamental = harmonic_amplitude(record.time, record.first_mode_elevation, first, last, omega);
+    result.tank_length = setup.length;
+    result.initial_velocity = setup.initial_velocity;
+    result.iterations = iteration;
+    if (tank_tuned_or_retuned(setup, wave, result.period, result.fundamental / target)) return result;
+  }
+  throw std::runtime_error("nonlinear full reflection: the tank did not converge to the wave's amplitude and period");
 }
 
 }  // namespace flumelab

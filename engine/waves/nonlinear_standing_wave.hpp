@@ -41,6 +41,7 @@ struct NonlinearTankRecord {
   std::vector<double> time;                         // s
   std::vector<double> right_wall_elevation;         // m, eta at x = length
   std::vector<double> centre_elevation;             // m, eta at x = length / 2 (the first mode's node)
+  std::vector<double> first_mode_elevation;         // m, the surface's cos(pi x / length) coefficient
   std::vector<std::vector<double>> gauge_elevation; // m, eta at each of setup.gauge_positions (cosine series)
   // Wave pressure p - rho g max(0, d - z) at x = length, one series per requested height z above
   // the bed (the SPH validation's definition; zero above the water). Pa.
@@ -80,5 +81,30 @@ struct NonlinearWallPressure {
 NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wave,
                                                             const std::vector<double>& heights_above_bed,
                                                             double density, int periods = 5);
+
+// The standing wave a fully reflecting vertical wall makes of an incident wave, fully nonlinear. The
+// free first-harmonic wave keeps its amplitude a_I through a full reflection, so the standing wave
+// is the one whose fundamental (the cos(k x) part of the surface's first harmonic) is 2 a_I at the
+// wave's period: a tank whose first mode has period T, started like the SPH tank and tuned on its
+// length and initial velocity until the fundamental's amplitude is 2 a_I and the wall's period T
+// (0.1 %). Linear theory gives the wall's range as 2 x 2 a_I; a steep wave's range is larger: its
+// first harmonic also has a bound cos(3 k x) part that adds at the wall (the 2.2 wave: 8.6 % of
+// the fundamental), and its odd higher harmonics add to the crest-to-trough range.
+struct NonlinearFullReflection {
+  double surface_range = 0.0;        // m, mean crest-to-trough range per period at the wall (the antinode)
+  double wall_first_harmonic = 0.0;  // m, amplitude of the wall elevation's first harmonic
+  double wall_third_harmonic = 0.0;  // m, and of its third
+  double fundamental = 0.0;          // m, amplitude of the cos(k x) part of the first harmonic (2 a_I after tuning)
+  double period = 0.0;               // s, mean wall period between up-crossings (T after tuning)
+  double tank_length = 0.0;          // m, tuned: half the standing wave's length
+  double initial_velocity = 0.0;     // m/s, tuned u0
+  int iterations = 0;
+};
+// `incident_first_harmonic` is a_I (m), the amplitude of the incident wave's first harmonic; the
+// wave gives T, d and g. Statistics over `periods` whole wall periods. Throws std::invalid_argument
+// for a non-positive a_I or fewer than one period, std::runtime_error if the tuning does not reach
+// 0.1 % within 10 iterations or the wave breaks.
+NonlinearFullReflection nonlinear_full_reflection(const LinearWave& wave, double incident_first_harmonic,
+                                                  int periods = 5);
 
 }  // namespace flumelab

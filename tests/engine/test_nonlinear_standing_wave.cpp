@@ -199,3 +199,48 @@ TEST_CASE("Nonlinear tank: gauges anywhere read the cosine series through the su
   setup.gauge_positions = {L + 0.01};
   CHECK_THROWS_AS(simulate_nonlinear_tank(setup, {}, 0.1, 0.01), std::invalid_argument);
 }
+
+TEST_CASE("Full reflection: a small wave's antinode range is twice the two first harmonics", "[wave-theory]") {
+  // Linear theory: a full reflection of a_I makes a standing wave of amplitude 2 a_I at the wall,
+  // range 4 a_I. The 2.2 wave (T = 0.8 s, d = 0.4 m) at a tenth of the 2.2 height.
+  const LinearWave wave = make_linear_wave(0.8, 0.008, 0.4);
+  const double incident = 0.004;
+  const NonlinearFullReflection r = nonlinear_full_reflection(wave, incident);
+  std::printf("[wave-theory] full reflection of a_I = %.4f m: fundamental %.5f m (2 a_I %.5f), period %.5f s, wall range "
+              "%.5f m = %.4f x 4 a_I, tank %.4f m (L/2 %.4f)\n",
+              incident, r.fundamental, 2.0 * incident, r.period, r.surface_range, r.surface_range / (4.0 * incident),
+              r.tank_length, 0.5 * wave.length);
+  CHECK(r.fundamental == Approx(2.0 * incident).epsilon(1e-3));  // the tuning's own tolerance
+  CHECK(r.period == Approx(wave.period).epsilon(1e-3));
+  // Third order adds (k a)^2-small terms: 0.07 % here (0.3 % allowed).
+  CHECK(r.surface_range / (4.0 * incident) == Approx(1.0).margin(3e-3));
+  CHECK(r.tank_length == Approx(0.5 * wave.length).epsilon(3e-3));
+  CHECK_THROWS_AS(nonlinear_full_reflection(wave, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(nonlinear_full_reflection(wave, incident, 0), std::invalid_argument);
+}
+
+TEST_CASE("Full reflection: a steep wave's antinode exceeds linear theory by third-order terms", "[wave-theory][slow]") {
+  // The 2.2 wave: H = 0.08 m; its incident first harmonic measured in the SPH flume is 0.95 H.
+  const LinearWave wave = make_linear_wave(0.8, 0.08, 0.4);
+  const double steep = 0.475 * wave.height, half = 0.5 * steep;
+  const NonlinearFullReflection r = nonlinear_full_reflection(wave, steep);
+  const NonlinearFullReflection h = nonlinear_full_reflection(wave, half);
+  const double excess = r.surface_range / (4.0 * steep) - 1.0, excess_half = h.surface_range / (4.0 * half) - 1.0;
+  std::printf("[wave-theory] full reflection of the 2.2 wave (a_I = %.4f m): wall range %.5f m = %.4f x 2H = %.4f x 4 a_I; "
+              "wall first harmonic %.5f m = %.4f x fundamental, third %.5f m; tank %.4f m (L/2 %.4f); at half a_I "
+              "%.4f x 4 a_I (excess ratio %.2f, third order: 4)\n",
+              steep, r.surface_range, r.surface_range / (2.0 * wave.height), excess + 1.0, r.wall_first_harmonic,
+              r.wall_first_harmonic / r.fundamental, r.wall_third_harmonic, r.tank_length, 0.5 * wave.length,
+              excess_half + 1.0, excess / excess_half);
+  CHECK(r.fundamental == Approx(2.0 * steep).epsilon(1e-3));
+  CHECK(r.period == Approx(wave.period).epsilon(1e-3));
+  // At a crest and the trough half a period later the even harmonics cancel, so the range at the
+  // wall is twice the sum of the odd ones (first and third here, the fifth is below 0.1 mm).
+  CHECK(r.surface_range == Approx(2.0 * (r.wall_first_harmonic + r.wall_third_harmonic)).epsilon(2e-3));
+  // The excess over linear theory is third order: (k a)^2, four times larger at twice the amplitude
+  // (higher orders make it 4.3 here; 3.5-4.8 allowed: a second-order excess would give 2).
+  CHECK(excess / excess_half > 3.5);
+  CHECK(excess / excess_half < 4.8);
+  // The steep wave's length is shorter than linear theory's (amplitude dispersion).
+  CHECK(r.tank_length < 0.5 * wave.length);
+}
