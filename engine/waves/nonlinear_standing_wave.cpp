@@ -226,6 +226,22 @@ void require_positive(double value, const char* name) {
     throw std::invalid_argument(std::string("nonlinear tank: ") + name + " must be positive, got " + std::to_string(value));
 }
 
+// The tank the tunings start from: the wave's depth and gravity, half its linear wavelength long,
+// started with the linear first mode of wall amplitude `wall_amplitude` (u0 tanh(k d) / omega).
+// 24 x 12 modes are spectrally converged for these waves: 48 x 20 change the 2.3 wave's pressures by
+// < 0.01 Pa and the 2.2 wave's full-reflection range by < 0.01 mm.
+NonlinearTankSetup reference_tank(const LinearWave& wave, double wall_amplitude) {
+  NonlinearTankSetup setup;
+  setup.depth = wave.depth;
+  setup.gravity = wave.gravity;
+  setup.length = 0.5 * wave.length;
+  setup.initial_velocity = wall_amplitude * wave.angular_frequency / std::tanh(wave.kd());
+  setup.x_modes = 24;
+  setup.sigma_modes = 12;
+  setup.steps_per_period = 200;
+  return setup;
+}
+
 // One fixed-point step of the tank tunings: true when the tank's wall period is the wave's and the
 // tuned amplitude its target (0.1 % each); otherwise the tank's length and start velocity move
 // toward them.
@@ -347,15 +363,8 @@ NonlinearWallPressure nonlinear_standing_wave_wall_pressure(const LinearWave& wa
                                                             double density, int periods) {
   if (!(wave.height > 0.0)) throw std::invalid_argument("nonlinear wall pressure: the wave height must be positive");
   if (periods < 1) throw std::invalid_argument("nonlinear wall pressure: at least one period is needed");
-  NonlinearTankSetup setup;
-  setup.depth = wave.depth;
-  setup.gravity = wave.gravity;
+  NonlinearTankSetup setup = reference_tank(wave, wave.height);
   setup.density = density;
-  setup.length = 0.5 * wave.length;
-  setup.initial_velocity = wave.height * wave.angular_frequency / std::tanh(wave.kd());
-  setup.x_modes = 24;  // spectrally converged: 48 x 20 modes change the 2.3 wave's pressures by < 0.01 Pa
-  setup.sigma_modes = 12;
-  setup.steps_per_period = 200;
   const double target_range = 2.0 * wave.height;
   NonlinearWallPressure result;
   for (int iteration = 1; iteration <= 8; ++iteration) {
@@ -417,15 +426,7 @@ NonlinearFullReflection nonlinear_full_reflection(const LinearWave& wave, double
     throw std::invalid_argument("nonlinear full reflection: the incident first harmonic must be positive");
   if (periods < 1) throw std::invalid_argument("nonlinear full reflection: at least one period is needed");
   const double target = 2.0 * incident_first_harmonic;
-  NonlinearTankSetup setup;
-  setup.depth = wave.depth;
-  setup.gravity = wave.gravity;
-  setup.length = 0.5 * wave.length;
-  // Linear first mode: amplitude u0 tanh(k d) / omega at the walls.
-  setup.initial_velocity = target * wave.angular_frequency / std::tanh(wave.kd());
-  setup.x_modes = 24;  // as the wall-pressure reference: spectrally converged for the 2.2 / 2.3 waves
-  setup.sigma_modes = 12;
-  setup.steps_per_period = 200;
+  NonlinearTankSetup setup = reference_tank(wave, target);
   NonlinearFullReflection result;
   for (int iteration = 1; iteration <= 10; ++iteration) {
     const NonlinearTankRecord record = simulate_nonlinear_tank(setup, {}, (periods + 1.5) * wave.period, wave.period / 200.0);
