@@ -138,6 +138,14 @@ std::vector<ParameterSpec> make_table() {
                 "weight of the pressure jump in the interface velocity U* (1 = full acoustic solution; it acts as "
                 "a density diffusion of about weight * c0 * h)",
                 [](C& c) -> Real& { return c.sph.riemann_velocity_dissipation; }),
+      choice<C, RiemannReconstruction>(
+          "sph.riemann_reconstruction", "Riemann reconstruction",
+          {{"none", RiemannReconstruction::none}, {"linear", RiemannReconstruction::linear}},
+          "what U*'s dissipation leaves alone. linear: each side's pressure carried to the pair's mid point along "
+          "its CSPM pressure gradient (MUSCL-type), so no linear pressure field is diffused: neither still water's "
+          "nor a wave's, whose vertical gradient at a crest or trough differs from rho g by the fluid's acceleration; "
+          "none: the particles' own pressures, less the hydrostatic jump with sph.hydrostatic_correction",
+          [](C& c) -> RiemannReconstruction& { return c.sph.riemann_reconstruction; }),
       choice<C, KernelCorrection>(
           "sph.kernel_correction", "Kernel correction",
           {{"cspm-momentum", KernelCorrection::momentum}, {"cspm", KernelCorrection::both}, {"none", KernelCorrection::none}},

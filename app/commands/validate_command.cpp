@@ -23,12 +23,14 @@ namespace {
 
 // The paper's exact configuration (Tang et al. 2024, section 1): CSPM in the momentum and the
 // continuity equation, Monaghan's viscosity alpha = 0.01, beta = 0, the Riemann solver's full
-// pressure jump in U* (no weight), Zhang et al.'s limiter eta = 3, no particle shifting.
+// pressure jump in U* (no weight, no reconstruction), Zhang et al.'s limiter eta = 3, no particle
+// shifting.
 const std::vector<std::string>& paper_method() {
   static const std::vector<std::string> keys = {"sph.kernel_correction=cspm", "sph.artificial_viscosity_alpha=0.01",
                                                 "sph.artificial_viscosity_beta=0",
                                                 "sph.riemann_velocity_dissipation=1",
-                                                "sph.riemann_limiter_eta=3", "sph.shifting=none"};
+                                                "sph.riemann_limiter_eta=3", "sph.riemann_reconstruction=none",
+                                                "sph.shifting=none"};
   return keys;
 }
 

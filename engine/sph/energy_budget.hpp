@@ -16,4 +16,28 @@ struct EnergyBudget {
   Real mechanical_total() const { return kinetic + potential + internal - wall_work; }
 };
 
+// Where the fluid's mechanical energy goes at one instant (W per metre width), from the state of
+// the last continuity pass. The pressure force's power sum m_i v_i . a_i and the compression rate
+// sum m_i (p_i / rho_i^2) drho_i/dt change kinetic + potential (with gravity's power) and internal
+// energy. With the plain kernel gradient in both and the particles' own pressures and velocities
+// (P* and U* without dissipation) the fluid pairs' two parts cancel exactly; everything else is
+// named here:
+struct EnergyExchange {
+  Real pressure_power = 0.0;            // sum m_i v_i . a_pressure, the scheme's pair force (CSPM where on)
+  Real plain_fluid_pressure_power = 0.0;  // the same from fluid neighbours with the plain gradient
+  Real plain_fluid_compression = 0.0;   // sum m_i (p_i / rho_i^2) rho_i sum_fluid V_j (v_i - v_j) . grad W
+  Real plain_wall_pressure_power = 0.0; // the plain pressure force from boundary neighbours
+  Real plain_wall_compression = 0.0;    // the plain compression from boundary neighbours (their presented velocity)
+  Real compression = 0.0;               // sum m_i (p_i / rho_i^2) drho_i/dt of the continuity pass
+
+  // What the kernel correction adds: the scheme's pressure power less the plain one.
+  Real kernel_correction() const { return pressure_power - plain_fluid_pressure_power - plain_wall_pressure_power; }
+  // What the walls exchange (static walls: zero in the continuum, not in the discrete sums).
+  Real walls() const { return plain_wall_pressure_power + plain_wall_compression; }
+  // What the continuity equation's dissipation (U*'s pressure jump, delta-SPH's diffusion) removes.
+  Real density_dissipation() const { return compression - plain_fluid_compression - plain_wall_compression; }
+  // The rate of change of the mechanical energy (between density filters and shifts).
+  Real total() const { return pressure_power + compression; }
+};
+
 }  // namespace flumelab

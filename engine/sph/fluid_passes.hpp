@@ -28,14 +28,27 @@ struct PassFields {
   const Real* pressure_ratio;   // p / rho^2
   const Real* boundary;         // 1 for boundary particles, 0 for fluid
   const Real* correction;       // CSPM matrices, 4 per particle column-major (identity where not applied)
+  const Real* pressure_gradient;  // (x, z) per particle, of the last momentum pass
 };
 
 // Each component read through its own base pointer (x at base[2 i], z at (base + 1)[2 i]) so
-// that every load is one plain gather.
+// that every load is one plain gather. WithGradient: also the pressure gradient (the reconstructed
+// Riemann dissipation); without, it is zero and costs no load.
+template <bool WithGradient = false>
 inline PairParticle pair_particle(const PassFields& f, long i) {
   const Real* vz = f.velocity + 1;
-  return {f.velocity[2 * i], vz[2 * i],   f.pressure[i],       f.density[i], f.inverse_density[i],
-          f.mass[i],         f.volume[i], f.pressure_ratio[i], f.boundary[i]};
+  const Real* gradient_z = f.pressure_gradient + 1;
+  return {f.velocity[2 * i],
+          vz[2 * i],
+          f.pressure[i],
+          f.density[i],
+          f.inverse_density[i],
+          f.mass[i],
+          f.volume[i],
+          f.pressure_ratio[i],
+          f.boundary[i],
+          WithGradient ? f.pressure_gradient[2 * i] : 0.0,
+          WithGradient ? gradient_z[2 * i] : 0.0};
 }
 
 // The CSPM matrix of particle i, column-major.
@@ -73,8 +86,10 @@ inline PairSeparation pair_separation(const Real* xz, Real x_i, Real z_i, long j
   return {rx, rz, std::sqrt(rx * rx + rz * rz)};
 }
 
-// Momentum pass: acceleration, viscous power and wall power of every fluid particle.
-template <class Kernel, class Scheme>
+// Momentum pass: acceleration, viscous power and wall power of every fluid particle; with
+// PressureGradient also its pressure gradient L_i sum_j V_j (p_j - p_i) grad W_ij (exact for a
+// linear field where CSPM is on), for the reconstructed Riemann dissipation of the continuity pass.
+template <bool PressureGradient, class Kernel, class Scheme>
 void compute_momentum(const Kernel& kernel, const Scheme& scheme, const NeighbourSearch& search, ParticleFields& p,
                       const PassFields& f, const Vec& gravity) {
   const long long n = static_cast<long long>(p.size());
@@ -87,12 +102,13 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
     Real pressure_x = 0.0, pressure_z = 0.0, viscous_x = 0.0, viscous_z = 0.0, wall_power = 0.0;
+    Real gradient_x = 0.0, gradient_z = 0.0;
     Index list[NeighbourSearch::list_chunk];
     for (const auto *entry = search.list_begin(i), *end = search.list_end(i); entry < end;
          entry += NeighbourSearch::list_chunk) {
       const long count = NeighbourSearch::decode_list_chunk(i, entry, end, list);
-      Real px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0, power = 0.0;
-#pragma omp simd reduction(+ : px, pz, vx, vz, power)
+      Real px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0, power = 0.0, sx = 0.0, sz = 0.0;
+#pragma omp simd reduction(+ : px, pz, vx, vz, power, sx, sz)
       for (long m = 0; m < count; ++m) {
         const long j = list[m];
         const PairSeparation r = pair_separation(xz, x_i, z_i, j);
@@ -108,7 +124,14 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
         const Real wall_x = particle_j.boundary * f.own_velocity[2 * j];
         const Real wall_z = particle_j.boundary * (f.own_velocity + 1)[2 * j];
         power += (term.pressure_x + term.viscous_x) * wall_x + (term.pressure_z + term.viscous_z) * wall_z;
+        if constexpr (PressureGradient) {
+          const Real difference = particle_j.volume * (particle_j.pressure - particle_i.pressure);
+          sx += difference * g.raw_gx;
+          sz += difference * g.raw_gz;
+        }
       }
+      gradient_x += sx;
+      gradient_z += sz;
       pressure_x += px;
       pressure_z += pz;
       viscous_x += vx;
@@ -119,6 +142,9 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
     p.acceleration[i] = Vec(pressure_x + viscous_x, pressure_z + viscous_z) + gravity;
     p.viscous_power[i] = mass * (p.velocity[i].x() * viscous_x + p.velocity[i].y() * viscous_z);
     p.wall_power[i] = mass * wall_power;
+    if constexpr (PressureGradient)
+      p.pressure_gradient[i] =
+          Vec(l_i.m00 * gradient_x + l_i.m01 * gradient_z, l_i.m10 * gradient_x + l_i.m11 * gradient_z);
   }
 }
 
@@ -127,8 +153,9 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
 // step needs no separate correction pass. CorrectedGradient: the rates use the CSPM-corrected
 // kernel gradient as the momentum pass does; otherwise the plain one, so that a particle's density
 // changes with its neighbours' spacing (sum_j m_j W_ij) and a compacting arrangement raises the
-// pressure (the corrected divergence does not see it; see sph.kernel_correction).
-template <bool CorrectedGradient, class Kernel, class Scheme>
+// pressure (the corrected divergence does not see it; see sph.kernel_correction). WithGradient: the
+// pair terms see the momentum pass's pressure gradients (the reconstructed Riemann dissipation).
+template <bool CorrectedGradient, bool WithGradient, class Kernel, class Scheme>
 void compute_continuity(const Kernel& kernel, const Scheme& scheme, const NeighbourSearch& search, ParticleFields& p,
                         const PassFields& f, bool kernel_correction, const GradientCorrectionLimits& limits,
                         std::vector<Mat>& next_correction) {
@@ -138,7 +165,7 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
   for (long long k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
     if (!is_fluid(p.kind[i])) continue;
-    const PairParticle particle_i = pair_particle(f, i);
+    const PairParticle particle_i = pair_particle<WithGradient>(f, i);
     const CorrectionMatrix l_i = correction_matrix(f.correction, i);
     const Real* xz = p.position.data()->data();
     const Real x_i = p.position[i].x(), z_i = p.position[i].y();
@@ -157,8 +184,8 @@ void compute_continuity(const Kernel& kernel, const Scheme& scheme, const Neighb
           g.gx = g.raw_gx;
           g.gz = g.raw_gz;
         }
-        const PairParticle particle_j = pair_particle(f, j);
-        const ContinuityTerm term = scheme.continuity(g, particle_i, particle_j);
+        const PairParticle particle_j = pair_particle<WithGradient>(f, j);
+        const ContinuityTerm term = scheme.template continuity<WithGradient>(g, particle_i, particle_j);
         rate += term.density_rate;
         energy += term.internal_energy_rate;
         // CSPM moment of the uncorrected gradient.

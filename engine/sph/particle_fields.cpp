@@ -21,6 +21,7 @@ const std::vector<FieldDescriptor>& ParticleFields::table() {
       {"acceleration", "m/s^2", 2, FieldRole::scratch, "total acceleration"},
       {"density_rate", "kg/m^3/s", 1, FieldRole::scratch, "continuity right-hand side"},
       {"gradient_correction", "", 4, FieldRole::scratch, "CSPM kernel-gradient correction matrix"},
+      {"pressure_gradient", "Pa/m", 2, FieldRole::scratch, "pressure gradient (CSPM where on) of the momentum pass"},
       {"internal_energy_rate", "W/m", 1, FieldRole::scratch, "paper eq. 10 times mass"},
       {"viscous_power", "W/m", 1, FieldRole::scratch, "artificial-viscosity power"},
       {"wall_power", "W/m", 1, FieldRole::scratch, "power received from moving walls"},
@@ -50,6 +51,7 @@ void ParticleFields::add(const Vec& r, const Vec& v, Real rho, Real m, ParticleK
   acceleration[n] = Vec::Zero();
   density_rate[n] = 0.0;
   gradient_correction[n] = Mat::Identity();
+  pressure_gradient[n] = Vec::Zero();
   internal_energy_rate[n] = 0.0;
   viscous_power[n] = 0.0;
   wall_power[n] = 0.0;

@@ -53,6 +53,7 @@ class ParticleFields {
   std::vector<Vec> acceleration;      // m/s^2
   std::vector<Real> density_rate;     // kg/m^3/s
   std::vector<Mat> gradient_correction;  // CSPM matrix L_i (identity where not applied)
+  std::vector<Vec> pressure_gradient;    // Pa/m, L_i sum_j V_j (p_j - p_i) grad W of the momentum pass
   // --- per-particle energy rates (W per metre width), summed deterministically ---
   std::vector<Real> internal_energy_rate;   // paper eq. 10, m_i de_i/dt
   std::vector<Real> viscous_power;          // m_i v_i . a_visc (<= 0 summed over pairs)
@@ -106,6 +107,7 @@ void ParticleFields::for_each_field(Visitor&& visit) {
   visit(t[k++], acceleration);
   visit(t[k++], density_rate);
   visit(t[k++], gradient_correction);
+  visit(t[k++], pressure_gradient);
   visit(t[k++], internal_energy_rate);
   visit(t[k++], viscous_power);
   visit(t[k++], wall_power);

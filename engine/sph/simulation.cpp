@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -80,6 +81,9 @@ struct Simulation::Implementation {
   SchemeVariant scheme;
   bool kernel_correction = true;
   bool corrected_continuity = false;  // CSPM in the continuity equation too (kernel_correction = "cspm")
+  // The passes carry pressure gradients and the Riemann dissipation is reconstructed along them
+  // (riemann_reconstruction = "linear").
+  bool pressure_gradient = false;
   bool no_slip = false;
   GradientCorrectionLimits correction_limits;
   std::vector<Vec> body_acceleration;  // per body, at the evaluation time
@@ -99,6 +103,8 @@ Simulation::Simulation(SolverSettings settings, ParticleFields particles, Vec do
       timers_(phase_names()) {
   implementation_->kernel_correction = settings_.sph.kernel_correction != KernelCorrection::none;
   implementation_->corrected_continuity = settings_.sph.kernel_correction == KernelCorrection::both;
+  implementation_->pressure_gradient = settings_.sph.scheme == Scheme::riemann &&
+                                       settings_.sph.riemann_reconstruction == RiemannReconstruction::linear;
   implementation_->no_slip = settings_.sph.wall_condition == WallCondition::no_slip;
   implementation_->shifting.coefficient = settings_.sph.shifting_coefficient;
   implementation_->shifting.kernel_at_spacing = kernel_value(settings_.sph.dp_m);
@@ -273,22 +279,33 @@ void Simulation::run_pass(bool momentum) {
   const PassFields fields{extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
                           p.pressure.data(),  p.mass.data(),           volume_.data(),
                           inverse_density_.data(), pressure_ratio_.data(), boundary_flag_.data(),
-                          p.gradient_correction.data()->data()};
+                          p.gradient_correction.data()->data(), p.pressure_gradient.data()->data()};
   std::visit(
       [&](const auto& kernel) {
         std::visit(
             [&](const auto& scheme) {
+              // The passes carry pressure gradients only for the reconstructed dissipation (9 % of
+              // the bench flume's time).
               if (momentum)
-                timers_.time(momentum_phase,
-                             [&] { compute_momentum(kernel, scheme, search_, p, fields, gravity_); });
+                timers_.time(momentum_phase, [&] {
+                  if (impl.pressure_gradient)
+                    compute_momentum<true>(kernel, scheme, search_, p, fields, gravity_);
+                  else
+                    compute_momentum<false>(kernel, scheme, search_, p, fields, gravity_);
+                });
               else
                 timers_.time(continuity_phase, [&] {
+                  auto continuity = [&](auto corrected, auto with_gradient) {
+                    compute_continuity<decltype(corrected)::value, decltype(with_gradient)::value>(
+                        kernel, scheme, search_, p, fields, impl.kernel_correction, impl.correction_limits,
+                        next_correction_);
+                  };
+                  using yes = std::true_type;
+                  using no = std::false_type;
                   if (impl.corrected_continuity)
-                    compute_continuity<true>(kernel, scheme, search_, p, fields, impl.kernel_correction,
-                                             impl.correction_limits, next_correction_);
+                    impl.pressure_gradient ? continuity(yes{}, yes{}) : continuity(yes{}, no{});
                   else
-                    compute_continuity<false>(kernel, scheme, search_, p, fields, impl.kernel_correction,
-                                              impl.correction_limits, next_correction_);
+                    impl.pressure_gradient ? continuity(no{}, yes{}) : continuity(no{}, no{});
                   if (impl.kernel_correction)
                     for (std::size_t k = 0; k < p.size(); ++k)
                       if (is_fluid(p.kind[k])) p.gradient_correction[k] = next_correction_[k];
@@ -539,6 +556,74 @@ EnergyBudget Simulation::energy() const {
   e.viscous_dissipation = viscous_dissipation_;
   e.wall_work = wall_work_;
   return e;
+}
+
+EnergyExchange Simulation::energy_exchange() const {
+  const ParticleFields& p = particles_;
+  const auto& impl = *implementation_;
+  // p / rho^2 of the evaluation afresh: the density filter keeps its scratch in pressure_ratio_.
+  std::vector<Real> pressure_ratio(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k)
+    pressure_ratio[k] = p.pressure[k] * inverse_density_[k] * inverse_density_[k];
+  const PassFields fields{extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
+                          p.pressure.data(),  p.mass.data(),           volume_.data(),
+                          inverse_density_.data(), pressure_ratio.data(), boundary_flag_.data(),
+                          p.gradient_correction.data()->data(), p.pressure_gradient.data()->data()};
+  std::vector<EnergyExchange> parts(p.size());
+  std::visit(
+      [&](const auto& kernel) {
+        std::visit(
+            [&](const auto& scheme) {
+#pragma omp parallel for schedule(static)
+              for (long long k = 0; k < static_cast<long long>(p.size()); ++k) {
+                const Index i = static_cast<Index>(k);
+                if (!is_fluid(p.kind[i])) continue;
+                const PairParticle particle_i = pair_particle(fields, i);
+                const CorrectionMatrix l_i = correction_matrix(fields.correction, i);
+                const Vec v_i = p.velocity[i];
+                const Real m_i = p.mass[i];
+                EnergyExchange& e = parts[i];
+                search_.for_each_neighbour(p.position, i, [&](Index j, const Vec& r, Real distance) {
+                  if (j == i || distance <= 0.0 || !p.visible_from(j, p.position[i])) return;
+                  const PairParticle particle_j = pair_particle(fields, j);
+                  const PairGeometry corrected = pair_geometry(kernel, r.x(), r.y(), distance, l_i,
+                                                               correction_matrix(fields.correction, j));
+                  PairGeometry plain = corrected;
+                  plain.gx = plain.raw_gx;
+                  plain.gz = plain.raw_gz;
+                  const MomentumTerm force = scheme.momentum(corrected, particle_i, particle_j);
+                  e.pressure_power += m_i * (v_i.x() * force.pressure_x + v_i.y() * force.pressure_z);
+                  const MomentumTerm plain_force = scheme.momentum(plain, particle_i, particle_j);
+                  const Real plain_power = m_i * (v_i.x() * plain_force.pressure_x + v_i.y() * plain_force.pressure_z);
+                  // (p_i / rho_i^2) rho_i V_j with the evaluation's densities (p.density has moved on since).
+                  const Real compression = m_i * particle_i.pressure * particle_i.inverse_density * particle_j.volume *
+                                           ((particle_i.vx - particle_j.vx) * plain.gx +
+                                            (particle_i.vz - particle_j.vz) * plain.gz);
+                  if (is_fluid(p.kind[j])) {
+                    e.plain_fluid_pressure_power += plain_power;
+                    e.plain_fluid_compression += compression;
+                  } else {
+                    e.plain_wall_pressure_power += plain_power;
+                    e.plain_wall_compression += compression;
+                  }
+                });
+                e.compression = m_i * particle_i.pressure_ratio * p.density_rate[i];
+              }
+            },
+            impl.scheme);
+      },
+      impl.kernel);
+  auto total = [&](Real EnergyExchange::*member) {
+    return deterministic_sum(parts.size(), [&](std::size_t k) { return parts[k].*member; });
+  };
+  EnergyExchange sum;
+  sum.pressure_power = total(&EnergyExchange::pressure_power);
+  sum.plain_fluid_pressure_power = total(&EnergyExchange::plain_fluid_pressure_power);
+  sum.plain_fluid_compression = total(&EnergyExchange::plain_fluid_compression);
+  sum.plain_wall_pressure_power = total(&EnergyExchange::plain_wall_pressure_power);
+  sum.plain_wall_compression = total(&EnergyExchange::plain_wall_compression);
+  sum.compression = total(&EnergyExchange::compression);
+  return sum;
 }
 
 }  // namespace flumelab

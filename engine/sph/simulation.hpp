@@ -75,6 +75,8 @@ class Simulation {
   void apply_density_filter();
 
   EnergyBudget energy() const;
+  // The split of the energy's rate of change at the state of the last evaluation (energy_budget.hpp).
+  EnergyExchange energy_exchange() const;
   const PhaseTimers& timers() const { return timers_; }
   std::size_t fluid_count() const { return fluid_count_; }
   std::size_t boundary_count() const { return particles_.size() - fluid_count_; }

@@ -12,6 +12,10 @@ enum class RiemannLimiter { low_dissipation, none };     // Zhang, Hu & Adams (2
 enum class KernelCorrection { momentum, both, none };    // CSPM in the momentum equation | in both | off
 enum class WallCondition { free_slip, no_slip };
 enum class ParticleShifting { none, delta_plus };      // off | Sun et al. (2017) with the free surface treated
+// What the Riemann U* dissipation leaves alone: the hydrostatic jump (with hydrostatic_correction) |
+// any linear pressure field, each side's state carried to the pair's mid point along its own CSPM
+// pressure gradient (MUSCL-type reconstruction, van Leer 1979).
+enum class RiemannReconstruction { none, linear };
 
 // The defaults are the validated wave method (README "Decisions"): every wave preset, the structure
 // presets and the bench flume run it; `flumelab validate --method paper` runs the paper's instead.
@@ -25,6 +29,7 @@ struct SphSettings {
   RiemannLimiter riemann_limiter = RiemannLimiter::low_dissipation;
   Real riemann_limiter_eta = 0.0;           // Zhang et al. (2017) use 3; any eta > 0 damps steep standing waves (README)
   Real riemann_velocity_dissipation = 0.2;  // weight of the pressure jump in U* (density diffusion); 1 = full
+  RiemannReconstruction riemann_reconstruction = RiemannReconstruction::none;
   KernelCorrection kernel_correction = KernelCorrection::momentum;
   int density_filter_interval = 30;         // steps between Shepard filters; 0 = off
   Real artificial_viscosity_alpha = 0.0;     // the paper's 0.01 damps these waves by a third in 10 s

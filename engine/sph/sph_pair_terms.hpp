@@ -15,6 +15,17 @@ inline InterfaceState pair_interface_state(const Solver& solver, const Vec& e_ij
   return solver.solve(RiemannSide{v_i.dot(e_ij), p_i}, RiemannSide{v_j.dot(e_ij), p_j}, equilibrium_jump);
 }
 
+// The pressure jump p_i - p_j that the linear field of the two particles' gradients carries across
+// the pair, 0.5 (grad p_i + grad p_j) . r_ij: what is left of p_i - p_j after each side's state is
+// carried to the mid point along its own gradient (MUSCL-type reconstruction, van Leer 1979). It
+// equals the hydrostatic jump rho g . r_ij in still water and follows the pressure of an
+// accelerating fluid as well (the dynamic pressure of a wave), so dissipation driven by the rest of
+// the jump leaves every linear pressure field alone.
+inline Real reconstructed_pressure_jump(Real gradient_i_x, Real gradient_i_z, Real gradient_j_x, Real gradient_j_z,
+                                        Real rx, Real rz) {
+  return 0.5 * ((gradient_i_x + gradient_j_x) * rx + (gradient_i_z + gradient_j_z) * rz);
+}
+
 // Interface velocity vector v*: the Riemann value U* along e_ij, the mean velocity across it.
 struct PlaneVelocity {
   Real x, z;

@@ -20,6 +20,7 @@ struct PairParticle {
   Real volume;             // m / rho
   Real pressure_ratio;     // p / rho^2
   Real boundary;           // 1 for a boundary particle, 0 for fluid
+  Real pressure_gradient_x, pressure_gradient_z;  // Pa/m, of the last momentum pass (0 for boundary particles)
 };
 
 // Geometry of a pair: r_ij = r_i - r_j, e_ij = -r_ij / |r_ij|, and grad_i W_ij (CSPM-corrected
@@ -94,10 +95,21 @@ struct RiemannScheme {
     return term;
   }
 
-  // Paper eq. 2 with U*, and eq. 10.
+  // Paper eq. 2 with U*, and eq. 10. Reconstructed: U*'s pressure jump is taken relative to the
+  // linear field of the pair's pressure gradients (reconstructed_pressure_jump; a wall particle
+  // stands in with the fluid particle's gradient), otherwise relative to the hydrostatic jump.
+  template <bool Reconstructed = false>
   ContinuityTerm continuity(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
     const Real u_i = i.vx * g.ex + i.vz * g.ez, u_j = j.vx * g.ex + j.vz * g.ez;
-    const Real equilibrium = hydrostatic.pressure_jump(g.rx, g.rz, 0.5 * (i.density + j.density));
+    Real equilibrium;
+    if constexpr (Reconstructed) {
+      const Real gradient_j_x = j.pressure_gradient_x + j.boundary * (i.pressure_gradient_x - j.pressure_gradient_x);
+      const Real gradient_j_z = j.pressure_gradient_z + j.boundary * (i.pressure_gradient_z - j.pressure_gradient_z);
+      equilibrium = reconstructed_pressure_jump(i.pressure_gradient_x, i.pressure_gradient_z, gradient_j_x,
+                                                gradient_j_z, g.rx, g.rz);
+    } else {
+      equilibrium = hydrostatic.pressure_jump(g.rx, g.rz, 0.5 * (i.density + j.density));
+    }
     const InterfaceState star = solver.solve(RiemannSide{u_i, i.pressure}, RiemannSide{u_j, j.pressure}, equilibrium);
     const PlaneVelocity v_star = interface_velocity(i.vx, i.vz, j.vx, j.vz, g.ex, g.ez, star.velocity);
     return {riemann_continuity_term(i.density, j.volume, i.vx - v_star.x, i.vz - v_star.z, g.gx, g.gz),
@@ -120,6 +132,8 @@ struct DeltaSphScheme {
     return term;
   }
 
+  // (The reconstruction of the Riemann scheme's dissipation has no counterpart here.)
+  template <bool Reconstructed = false>
   ContinuityTerm continuity(const PairGeometry& g, const PairParticle& i, const PairParticle& j) const {
     const Real vx = i.vx - j.vx, vz = i.vz - j.vz;
     const Real rest_jump = hydrostatic.density_jump(g.rx, g.rz, 0.5 * (i.density + j.density));

@@ -100,3 +100,48 @@ TEST_CASE("Sloshing tank: energy budget with and without viscosity", "[energy][s
   CHECK(final_viscous < final_inviscid);
   CHECK(final_inviscid - final_viscous == Approx(dissipated).epsilon(0.3));
 }
+
+TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the budget closes", "[energy]") {
+  // The section-2.2 closed tank (presets/validation-sloshing.toml) at dp = 0.02 m for one period.
+  // Without the density filter (its jumps are outside the rates) the energy's change must equal the
+  // time integral of the exchange's rates; with it (the default) the rates must still be those of the
+  // state (the filter keeps scratch in the simulation's arrays). At every step the fluid pairs' plain
+  // pressure power and plain compression must cancel to rounding.
+  for (const int filter_interval : {0, SphSettings{}.density_filter_interval}) {
+    CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
+    config.sph.dp_m = 0.02;
+    config.sph.density_filter_interval = filter_interval;
+    FlumeCase flume(config);
+    Simulation& simulation = flume.simulation();
+    const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
+    double integral = 0.0, correction = 0.0, walls = 0.0, dissipation = 0.0, worst_identity = 0.0;
+    while (simulation.time() < 0.8 - 1e-12) {
+      const double dt = simulation.step(0.8);
+      const EnergyExchange e = simulation.energy_exchange();
+      const double scale = std::abs(e.plain_fluid_pressure_power) + std::abs(e.plain_fluid_compression);
+      worst_identity =
+          std::max(worst_identity, std::abs(e.plain_fluid_pressure_power + e.plain_fluid_compression) / scale);
+      integral += dt * e.total();
+      correction += dt * e.kernel_correction();
+      walls += dt * e.walls();
+      dissipation += dt * e.density_dissipation();
+    }
+    const double change = simulation.energy().mechanical_total() - start;
+    std::printf("closed tank, dp = 0.02 m, one period, density filter every %d steps, of the wave's energy %.4f "
+                "J/m: change %+.4f, rates' integral %+.4f (CSPM %+.4f, walls %+.4f, U* dissipation %+.4f); plain "
+                "pair identity %.1e\n",
+                filter_interval, wave, change / wave, integral / wave, correction / wave, walls / wave,
+                dissipation / wave, worst_identity);
+    REQUIRE(worst_identity < 1e-10);
+    REQUIRE(std::abs(change) > 0.01 * wave);  // there is something to account for at this resolution
+    if (filter_interval == 0) {
+      // The rates are taken at each step's end (a rectangle rule): 0.04 % of the wave's energy at
+      // dp = 0.01 m over ten periods; 1 % allowed here.
+      REQUIRE(std::abs(change - integral) < 0.01 * wave);
+    } else {
+      // The filter's jumps are the rest; the rates themselves stay the state's.
+      REQUIRE(std::abs(dissipation) < 0.2 * wave);
+      REQUIRE(std::abs(change - integral) < 0.05 * wave);
+    }
+  }
+}
