@@ -273,13 +273,18 @@ void Simulation::prepare_pass(bool update_correction) {
       impl.kernel);
 }
 
+PassFields Simulation::pass_fields(const std::vector<Real>& pressure_ratio) const {
+  const ParticleFields& p = particles_;
+  return {extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
+          p.pressure.data(),  p.mass.data(),           volume_.data(),
+          inverse_density_.data(), pressure_ratio.data(), boundary_flag_.data(),
+          p.gradient_correction.data()->data(), p.pressure_gradient.data()->data()};
+}
+
 void Simulation::run_pass(bool momentum) {
   auto& impl = *implementation_;
   ParticleFields& p = particles_;
-  const PassFields fields{extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
-                          p.pressure.data(),  p.mass.data(),           volume_.data(),
-                          inverse_density_.data(), pressure_ratio_.data(), boundary_flag_.data(),
-                          p.gradient_correction.data()->data(), p.pressure_gradient.data()->data()};
+  const PassFields fields = pass_fields(pressure_ratio_);
   std::visit(
       [&](const auto& kernel) {
         std::visit(
@@ -565,10 +570,7 @@ EnergyExchange Simulation::energy_exchange() const {
   std::vector<Real> pressure_ratio(p.size());
   for (std::size_t k = 0; k < p.size(); ++k)
     pressure_ratio[k] = p.pressure[k] * inverse_density_[k] * inverse_density_[k];
-  const PassFields fields{extrapolated_velocity_.data()->data(), p.velocity.data()->data(), p.density.data(),
-                          p.pressure.data(),  p.mass.data(),           volume_.data(),
-                          inverse_density_.data(), pressure_ratio.data(), boundary_flag_.data(),
-                          p.gradient_correction.data()->data(), p.pressure_gradient.data()->data()};
+  const PassFields fields = pass_fields(pressure_ratio);
   std::vector<EnergyExchange> parts(p.size());
   std::visit(
       [&](const auto& kernel) {

@@ -17,6 +17,8 @@
 
 namespace flumelab {
 
+struct PassFields;  // fluid_passes.hpp
+
 // Thrown when the state becomes unphysical; the message names time, step, particle and field.
 class SimulationFailure : public std::runtime_error {
  public:
@@ -95,6 +97,8 @@ class Simulation {
   struct Implementation;
   void prepare_pass(bool update_correction);  // neighbour search, wall states, CSPM matrices
   void run_pass(bool momentum);               // momentum (eqs. 7-8) or continuity (eqs. 2, 10) pass
+  // The arrays the pair formulas read, with p / rho^2 from `pressure_ratio`.
+  PassFields pass_fields(const std::vector<Real>& pressure_ratio) const;
   void move_bodies(Real time);
   void shift_particles(Real dt);  // particle shifting (particle_shifting.hpp), standing for dt
   void return_particles_across_faces(Real time);
