@@ -59,6 +59,10 @@ int main(int argc, char** argv) {
   auto* analyze_cmd = app.add_subcommand("analyze", "reflection analysis (H_I, H_R, K_r) of a finished run");
   analyze_cmd->add_option("run_dir", analyze.run_directory, "run directory")->required();
   analyze_cmd->add_flag("--json", analyze.json, "print one JSON object");
+  analyze_cmd->add_option("--windows", analyze.periods_per_window,
+                          "also separate the waves in consecutive windows of N periods over the whole record "
+                          "(with the paddle's own estimate of the returning wave): whether K_r is steady")
+      ->check(CLI::Range(2, 1000));
 
   flumelab::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "render frames of a finished run from its VTU snapshots");

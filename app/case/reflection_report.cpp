@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 namespace flumelab {
@@ -21,8 +22,37 @@ double automatic_window_start(const CaseConfig& c) {
   return c.wavemaker.ramp_periods * wave.period + 2.0 * face / wave.group_speed + wave.period;
 }
 
+namespace {
+
+// The paddle's own estimate of the returning wave (wavemaker.csv: the first harmonic of the part of
+// the reflected-wave estimate it absorbs) as a height in each window; NaN where the file, the
+// column or a finite estimate over the whole window is missing.
+std::vector<double> paddle_reflected_heights(const std::string& paddle_file, const std::vector<ReflectionResult>& windows,
+                                             double period) {
+  std::vector<double> heights(windows.size(), std::nan(""));
+  if (!std::filesystem::exists(paddle_file)) return heights;
+  const ProbeSeries paddle = read_probe_csv(paddle_file);
+  const std::vector<double>* absorbed = paddle.column("reflected_absorbed_m");
+  const std::vector<double>& time = paddle.columns.at(0);
+  if (!absorbed || time.size() < 3 || absorbed->size() != time.size()) return heights;
+  const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    try {
+      const TrimmedWindow trimmed = trim_to_whole_periods(absorbed->size(), dt, time.front(), period,
+                                                          windows[k].window.start, windows[k].window.end + dt);
+      heights[k] = 2.0 * harmonic_component(*absorbed, dt, time.front(), period, 1, trimmed).amplitude;
+    } catch (const std::invalid_argument&) {
+      // the paddle's record does not cover this window, or has no estimate in all of it yet
+    }
+  }
+  return heights;
+}
+
+}  // namespace
+
 ReflectionReport analyze_reflection(const std::string& run_directory, const CaseConfig& config,
-                                    const std::vector<std::string>& gauges, double window_start, double window_end) {
+                                    const std::vector<std::string>& gauges, double window_start, double window_end,
+                                    int periods_per_window) {
   if (config.wavemaker.type != WavemakerType::piston)
     throw std::runtime_error("the run has no wavemaker: reflection analysis needs wavemaker.period_s");
   const ProbeSeries series = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
@@ -65,10 +95,23 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     report.three_gauge = mansard_funke_three_gauge(records[0], records[1], records[2], settings);
     report.has_three_gauge = true;
   }
+  if (periods_per_window > 0) {
+    if (records.size() < 2) throw std::runtime_error("the time-resolved separation needs two wave gauges");
+    report.periods_per_window = periods_per_window;
+    ReflectionSettings whole = settings;
+    whole.window_start = time.front();
+    whole.window_end = time.back() + settings.sampling_interval;
+    report.windows = goda_suzuki_in_windows(records[0], records[1], whole, periods_per_window);
+    if (config.wavemaker.absorption)
+      report.absorber_reflected_height = paddle_reflected_heights(run_directory + "/probes/wavemaker.csv",
+                                                                  report.windows, settings.period);
+    else
+      report.absorber_reflected_height.assign(report.windows.size(), std::nan(""));
+  }
   return report;
 }
 
-ReflectionReport analyze_run(const std::string& run_directory) {
+ReflectionReport analyze_run(const std::string& run_directory, int periods_per_window) {
   const CaseConfig config = load_preset(run_directory + "/preset.toml");
   std::vector<std::string> gauges;
   for (const auto* g : {&config.analysis.gauge_1, &config.analysis.gauge_2, &config.analysis.gauge_3})
@@ -77,7 +120,7 @@ ReflectionReport analyze_run(const std::string& run_directory) {
     throw PresetError(run_directory + "/preset.toml: keys 'analysis.gauge_1' and 'analysis.gauge_2' must name two "
                                       "wave gauges for the reflection analysis");
   return analyze_reflection(run_directory, config, gauges, config.analysis.window_start_s,
-                            config.analysis.window_end_s);
+                            config.analysis.window_end_s, periods_per_window);
 }
 
 namespace {
@@ -115,6 +158,25 @@ std::string format_reflection_report(const ReflectionReport& report) {
   out << "\nrequested window: " << report.window_start << " - " << report.window_end << " s\n";
   if (report.has_two_gauge) describe(out, "Goda & Suzuki (2 gauges)", report.two_gauge);
   if (report.has_three_gauge) describe(out, "Mansard & Funke (3 gauges)", report.three_gauge);
+  if (report.periods_per_window > 0) {
+    out << "\nGoda & Suzuki (" << report.gauges[0] << ", " << report.gauges[1] << ") in windows of "
+        << report.periods_per_window << " periods; the paddle's estimate of the returning wave's height beside it:\n";
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-15s %10s %10s %7s %12s\n", "window (s)", "H_I (m)", "H_R (m)", "K_r",
+                  "paddle H_R (m)");
+    out << line;
+    for (std::size_t k = 0; k < report.windows.size(); ++k) {
+      const ReflectionResult& w = report.windows[k];
+      char span[32], estimate[32];
+      std::snprintf(span, sizeof span, "%.2f-%.2f", w.window.start, w.window.end);
+      const double a = report.absorber_reflected_height[k];
+      if (std::isfinite(a)) std::snprintf(estimate, sizeof estimate, "%.4f", a);
+      else std::snprintf(estimate, sizeof estimate, "-");
+      std::snprintf(line, sizeof line, "  %-15s %10.4f %10.4f %7.3f %12s\n", span, w.incident_height,
+                    w.reflected_height, w.reflection_coefficient, estimate);
+      out << line;
+    }
+  }
   return out.str();
 }
 
@@ -132,6 +194,20 @@ std::string format_reflection_json(const ReflectionReport& report) {
   if (report.has_three_gauge) {
     out << ", \"mansard_funke\": ";
     json_result(out, report.three_gauge);
+  }
+  if (report.periods_per_window > 0) {
+    out << ", \"periods_per_window\": " << report.periods_per_window << ", \"windows\": [";
+    for (std::size_t k = 0; k < report.windows.size(); ++k) {
+      const ReflectionResult& w = report.windows[k];
+      const double a = report.absorber_reflected_height[k];
+      out << (k ? ", " : "") << "{\"window_start\": " << w.window.start << ", \"window_end\": " << w.window.end
+          << ", \"H_I\": " << w.incident_height << ", \"H_R\": " << w.reflected_height
+          << ", \"K_r\": " << w.reflection_coefficient << ", \"paddle_H_R\": ";
+      if (std::isfinite(a)) out << a;
+      else out << "null";
+      out << "}";
+    }
+    out << "]";
   }
   out << "}\n";
   return out.str();

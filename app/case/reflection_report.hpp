@@ -16,6 +16,12 @@ struct ReflectionReport {
   bool has_two_gauge = false, has_three_gauge = false;
   ReflectionResult two_gauge;
   ReflectionResult three_gauge;
+  // Time-resolved (analyze --windows N): Goda & Suzuki on the first two gauges in consecutive
+  // windows of N periods over the whole record, and the paddle's own estimate of the returning wave
+  // (probes/wavemaker.csv, its absorbed first harmonic; NaN without an absorbing paddle) in each.
+  int periods_per_window = 0;
+  std::vector<ReflectionResult> windows;
+  std::vector<double> absorber_reflected_height;
 };
 
 // The window used when the preset gives none: after the start ramp and the time the first
@@ -25,10 +31,11 @@ double automatic_window_start(const CaseConfig& config);
 // Analyses gauges (names) of RUN_DIR/probes/wave_gauges.csv; throws std::runtime_error on
 // missing files or gauges.
 ReflectionReport analyze_reflection(const std::string& run_directory, const CaseConfig& config,
-                                    const std::vector<std::string>& gauges, double window_start, double window_end);
+                                    const std::vector<std::string>& gauges, double window_start, double window_end,
+                                    int periods_per_window = 0);
 
-// With the preset's analysis section.
-ReflectionReport analyze_run(const std::string& run_directory);
+// With the preset's analysis section; periods_per_window > 0 adds the time-resolved windows.
+ReflectionReport analyze_run(const std::string& run_directory, int periods_per_window = 0);
 
 std::string format_reflection_report(const ReflectionReport& report);
 std::string format_reflection_json(const ReflectionReport& report);

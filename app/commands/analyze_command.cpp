@@ -9,7 +9,7 @@ namespace flumelab {
 
 int analyze_command(const AnalyzeOptions& options) {
   try {
-    const ReflectionReport report = analyze_run(options.run_directory);
+    const ReflectionReport report = analyze_run(options.run_directory, options.periods_per_window);
     std::cout << (options.json ? format_reflection_json(report) : format_reflection_report(report));
   } catch (const PresetError& e) {
     std::cerr << "flumelab analyze: bad input:\n" << e.what() << "\n";

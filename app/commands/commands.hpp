@@ -82,6 +82,7 @@ int validate_command(const ValidateOptions& options);
 struct AnalyzeOptions {
   std::string run_directory;
   bool json = false;
+  int periods_per_window = 0;  // --windows N: the time-resolved separation (0: off)
 };
 int analyze_command(const AnalyzeOptions& options);
 

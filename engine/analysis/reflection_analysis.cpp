@@ -264,6 +264,36 @@ ReflectionResult goda_suzuki_two_gauge(const GaugeRecord& gauge_1, const GaugeRe
   return result;
 }
 
+std::vector<ReflectionResult> goda_suzuki_in_windows(const GaugeRecord& gauge_1, const GaugeRecord& gauge_2,
+                                                    const ReflectionSettings& settings, int periods_per_window) {
+  if (periods_per_window < 2)
+    throw std::invalid_argument("Goda-Suzuki in windows: a window must hold at least 2 periods, not " +
+                                std::to_string(periods_per_window));
+  check_records({&gauge_1, &gauge_2});
+  require_positive(settings.sampling_interval, "sampling interval");
+  require_positive(settings.period, "wave period");
+  const double length = periods_per_window * settings.period, dt = settings.sampling_interval;
+  // The record covers [t_0, t_0 + N dt), as in trim_to_whole_periods.
+  const double record_end = settings.record_start_time + static_cast<double>(gauge_1.elevation.size()) * dt;
+  const double last_end = settings.window_end > settings.window_start ? std::min(settings.window_end, record_end)
+                                                                      : record_end;
+  const auto samples = static_cast<std::size_t>(std::llround(length / dt));
+  std::vector<ReflectionResult> windows;
+  for (double start = settings.window_start; start + length <= last_end + 1e-9 * dt; start += length) {
+    // A window starts at the first sample at or after its nominal start, up to one sample late, so
+    // its end is given that sample of slack; it must still find its samples in the record.
+    const double first = std::ceil((start - settings.record_start_time) / dt - 1e-9);
+    if (first < 0.0 || static_cast<std::size_t>(first) + samples > gauge_1.elevation.size()) break;
+    ReflectionSettings window = settings;
+    window.window_start = start;
+    window.window_end = std::min(start + length + dt, record_end);
+    ReflectionResult result = goda_suzuki_two_gauge(gauge_1, gauge_2, window);
+    if (result.window.period_count != periods_per_window) break;
+    windows.push_back(std::move(result));
+  }
+  return windows;
+}
+
 ReflectionResult mansard_funke_three_gauge(const GaugeRecord& gauge_1, const GaugeRecord& gauge_2,
                                            const GaugeRecord& gauge_3,
                                            const ReflectionSettings& settings) {

@@ -214,3 +214,37 @@ TEST_CASE("flumelab geometry shows the built structure: JSON, picture, boundary.
   CHECK(slot.code == 2);
   CHECK(slot.output.find("structure.slot_height_m") != std::string::npos);
 }
+
+TEST_CASE("analyze --windows separates the waves window by window, beside the paddle's own estimate", "[cli]") {
+  const fs::path dir = scratch("analyze_windows");
+  const fs::path out = dir / "flume";
+  // The 2.2 flume, coarse and short: the incident train only (its reflection reaches A1 after 9 s).
+  const Result ran = run("run " + preset_directory() + "/validation-standing-wave.toml --out " + out.string() +
+                         " --dp 0.04 --duration 4.2 --no-vtu --quiet --threads 2 --set analysis.window_start_s=1.6"
+                         " --set analysis.window_end_s=4.2");
+  REQUIRE(ran.code == 0);
+  const Result table = run("analyze " + out.string() + " --windows 2");
+  REQUIRE(table.code == 0);
+  CHECK(table.output.find("in windows of 2 periods") != std::string::npos);
+  const Result json = run("analyze " + out.string() + " --windows 2 --json");
+  REQUIRE(json.code == 0);
+  // Windows of 1.6 s from t = 0: 0-1.6 and 1.6-3.2 s fit in 4.2 s, a third does not.
+  CHECK(json.output.find("\"periods_per_window\": 2") != std::string::npos);
+  CHECK(json.output.find("\"window_start\": 1.6") != std::string::npos);
+  CHECK(json.output.find("\"window_start\": 3.2") == std::string::npos);
+  CHECK(json.output.find("\"paddle_H_R\": ") != std::string::npos);
+  // The second window's incident wave is the train's (0.08 m; at H/dp = 2 it arrives lower) and
+  // nothing has come back yet.
+  const auto second = json.output.find("\"window_start\": 1.6, ");
+  REQUIRE(second != std::string::npos);
+  const auto number_after = [&](const std::string& key) {
+    const auto at = json.output.find("\"" + key + "\": ", second);
+    REQUIRE(at != std::string::npos);
+    return std::stod(json.output.substr(at + key.size() + 4));
+  };
+  std::printf("[cli] analyze --windows: 1.6-3.2 s H_I %.4f m, K_r %.3f\n", number_after("H_I"), number_after("K_r"));
+  CHECK(number_after("H_I") > 0.04);
+  CHECK(number_after("H_I") < 0.10);
+  CHECK(number_after("K_r") < 0.3);
+  CHECK(run("analyze " + out.string() + " --windows 1").code == 2);
+}

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -414,4 +415,46 @@ TEST_CASE("reflection analysis rejects inconsistent records", "[reflection]") {
   ReflectionSettings bad_depth = settings;
   bad_depth.depth = 0.0;
   CHECK_THROWS_AS(mansard_funke_three_gauge(gauge_1, gauge_2, gauge_3, bad_depth), std::invalid_argument);
+}
+
+TEST_CASE("Goda-Suzuki in windows: a reflection that arrives mid-record is dated to its window",
+          "[reflection]") {
+  // Incident wave throughout; the reflected wave (K_r 0.4) switched on at t = 14 s, where a 4-period
+  // window begins: the windows before it must read no reflection, those after it K_r 0.4, each
+  // exactly (whole periods, T / dt an integer).
+  SyntheticWaves waves;
+  std::mt19937 generator(1);
+  const double wavelength = make_linear_wave(waves.period, waves.incident_height, waves.depth).length;
+  const double x1 = 2.0, x2 = x1 + 0.25 * wavelength, arrival = 14.0;
+  GaugeRecord gauge_1 = make_gauge(waves, x1, generator), gauge_2 = make_gauge(waves, x2, generator);
+  SyntheticWaves incident_only = waves;
+  incident_only.reflection_coefficient = 0.0;
+  const GaugeRecord quiet_1 = make_gauge(incident_only, x1, generator), quiet_2 = make_gauge(incident_only, x2, generator);
+  for (std::size_t i = 0; i < waves.samples; ++i)
+    if (static_cast<double>(i) * waves.sampling_interval < arrival - 1e-9) {
+      gauge_1.elevation[i] = quiet_1.elevation[i];
+      gauge_2.elevation[i] = quiet_2.elevation[i];
+    }
+  ReflectionSettings settings = settings_for(waves, 2.0, 0.0);  // to the record's end
+  const std::vector<ReflectionResult> windows = goda_suzuki_in_windows(gauge_1, gauge_2, settings, 4);
+  // 30 s of record (1500 samples): windows from 2, 6, ..., 26 s, the last ending on the last sample.
+  REQUIRE(windows.size() == 7);
+  double worst = 0.0;
+  for (const ReflectionResult& w : windows) {
+    const bool reflected = w.window.start >= arrival - 1e-9;
+    const double expected = reflected ? waves.reflection_coefficient : 0.0;
+    std::printf("[reflection] window %.2f-%.2f s: H_I %.10f m, K_r %.10f (expected %.1f)\n", w.window.start,
+                w.window.end, w.incident_height, w.reflection_coefficient, expected);
+    CHECK(w.window.period_count == 4);
+    CHECK(w.incident_height == Approx(waves.incident_height).epsilon(1e-9));
+    worst = std::max(worst, std::abs(w.reflection_coefficient - expected));
+  }
+  std::printf("[reflection] windows: largest K_r error %.1e\n", worst);
+  CHECK(worst < 1e-9);
+  CHECK(windows.front().window.start == Approx(2.0));
+  CHECK(windows.back().window.end == Approx(30.0));
+  CHECK_THROWS_AS(goda_suzuki_in_windows(gauge_1, gauge_2, settings, 1), std::invalid_argument);
+  // A window end before the record's: the windows inside it, the last ending there.
+  settings.window_end = 14.0;
+  CHECK(goda_suzuki_in_windows(gauge_1, gauge_2, settings, 4).size() == 3);
 }
