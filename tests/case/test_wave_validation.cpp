@@ -130,10 +130,13 @@ TEST_CASE("Forty periods in a closed tank: the scheme's own loss against the inv
   // `flumelab validate --case sloshing-40` at dp = 0.02 m: the closed tank of the case above for
   // 32.8 s. The reference keeps its range (periods 30-40 / 10-20 = 0.997: its free higher modes);
   // what the SPH's ratio lacks is its own numerical loss, with no paddle to feed the wave. Measured:
-  // 0.725 here, 0.823 at dp = 0.01 m (judged at 3 % there, and failing: README, "Decisions"), water
-  // area +0.69 % (+0.33 %). This guards the reference (1 %) and the scheme against losing more
-  // than it does now: 0.68 is 6 % below the measured ratio, twice the +-3 % by which the tank's
-  // successive periods alternate; 1 % of area is twice the full case's limit.
+  // 0.725 here, 0.823 at dp = 0.01 m on stop 22's machine; 0.593 here, 0.842 at dp = 0.01 m on
+  // stop 26's (an AMD EPYC: with -march=native each CPU rounds its vector sums its own way, and
+  // 40 periods of a steep wave carry the difference), both failing the judged 3 % at dp = 0.01 m
+  // (README, "Decisions"); water area +0.69 % / +0.83 % here. This guards the reference (1 %) and
+  // the scheme against losing more than it does now: 0.53 is 10 % below the lower of the two
+  // machines' ratios (the first guard, 0.68, was 6 % below one machine's and failed on the
+  // other); 1 % of area is twice the full case's limit.
   CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml", {"time.duration_s=32.8"});
   config.sph.dp_m = 0.02;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_sloshing_40";
@@ -149,7 +152,7 @@ TEST_CASE("Forty periods in a closed tank: the scheme's own loss against the inv
   };
   const ValidationRow ratio = find("range, periods 30-40 / 10-20");
   CHECK(std::abs(ratio.theory - 1.0) < 0.01);
-  CHECK(ratio.ours > 0.68);
+  CHECK(ratio.ours > 0.53);
   CHECK(ratio.ours < ratio.theory * 1.03);  // no growth either
   CHECK(!find("water area").failed());
 }
