@@ -99,8 +99,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     if (records.size() < 2) throw std::runtime_error("the time-resolved separation needs two wave gauges");
     report.periods_per_window = periods_per_window;
     ReflectionSettings whole = settings;
-    whole.window_start = time.front();
-    whole.window_end = time.back() + settings.sampling_interval;
+    whole.window_start = whole.window_end = time.front();  // the whole record
     report.windows = goda_suzuki_in_windows(records[0], records[1], whole, periods_per_window);
     if (config.wavemaker.absorption)
       report.absorber_reflected_height = paddle_reflected_heights(run_directory + "/probes/wavemaker.csv",

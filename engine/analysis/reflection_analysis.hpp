@@ -97,10 +97,9 @@ ReflectionResult goda_suzuki_two_gauge(const GaugeRecord& gauge_1, const GaugeRe
 
 // Goda & Suzuki in consecutive windows of periods_per_window whole periods from
 // settings.window_start to settings.window_end (to the record's end when window_end is not after
-// window_start): when the wave field is
-// stationary, H_I and K_r stop changing from one window to the next. Windows that would run past
-// the record are left out. Throws std::invalid_argument for periods_per_window < 2 and for the
-// errors of goda_suzuki_two_gauge.
+// window_start): when the wave field is stationary, H_I and K_r stop changing from one window to
+// the next. Windows that would run past the record are left out. Throws std::invalid_argument for
+// periods_per_window < 2 and for the errors of goda_suzuki_two_gauge.
 std::vector<ReflectionResult> goda_suzuki_in_windows(const GaugeRecord& gauge_1, const GaugeRecord& gauge_2,
                                                     const ReflectionSettings& settings, int periods_per_window);
 
