@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
   flumelab::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "render frames of a finished run from its VTU snapshots");
   render_cmd->add_option("run_dir", render.run_directory, "run directory (with run.pvd and vtu/)")->required();
-  render_cmd->add_option("--style", render.style, "pressure, velocity, panel or all")
-      ->check(CLI::IsMember({"pressure", "velocity", "panel", "all"}));
+  render_cmd->add_option("--style", render.style, "pressure, velocity, panel, wave-pressure or all")
+      ->check(CLI::IsMember({"pressure", "velocity", "panel", "wave-pressure", "all"}));
   render_cmd->add_option("--width", render.width, "picture width in pixels (default: the preset's picture.width_px)")
       ->check(CLI::Range(64, 8192));
   render_cmd->add_option("--height", render.height, "picture height in pixels (default: the preset's picture.height_px)")
@@ -103,6 +103,19 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--mp4", render.mp4, "assemble the frames into RUN_DIR/frames/<style>.mp4 with ffmpeg");
   render_cmd->add_option("--fps", render.fps, "video frames per second (default: real time)")
       ->check(CLI::Range(0.0, 240.0));
+
+  flumelab::FiguresOptions figures;
+  auto* figures_cmd =
+      app.add_subcommand("figures", "the paper's figure 10 (fields) and figures 11-12 (velocity lines) of a run");
+  figures_cmd->add_option("run_dir", figures.run_directory, "run directory (with preset.toml, run.pvd and probes/)")
+      ->required();
+  figures_cmd->add_option("--times", figures.times, "figure times in s (default: the preset's picture.figure_times_s)")
+      ->delimiter(',');
+  figures_cmd->add_option("--width", figures.panel_width, "width of each field picture in pixels")
+      ->check(CLI::Range(64, 8192));
+  figures_cmd->add_option("--height", figures.panel_height, "height of each field picture in pixels")
+      ->check(CLI::Range(64, 8192));
+  figures_cmd->add_flag("--quiet", figures.quiet, "no list of files and water levels");
 
   flumelab::GeometryOptions geometry;
   auto* geometry_cmd = app.add_subcommand("geometry", "the structure as built: porosity, slots, faces; picture and VTU");
@@ -133,6 +146,7 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return flumelab::validate_command(validate);
     if (*analyze_cmd) return flumelab::analyze_command(analyze);
     if (*plot_sweep_cmd) return flumelab::plot_sweep_command(plot_sweep);
+    if (*figures_cmd) return flumelab::figures_command(figures);
     if (*sweep_cmd) {
       if (sweep.out.empty() && !sweep.list) {
         std::cerr << "flumelab sweep: --out DIR is required (or --list to see the grid)\n";

@@ -32,6 +32,12 @@ double round_down_nicely(double value) {
   return decade;
 }
 
+double wave_pressure(const FieldView& view, std::size_t i, double reference_density, double gravity) {
+  const double p = view.pressure ? view.pressure[i] : 0.0;
+  if (!std::isfinite(view.still_water_level)) return p;
+  return p - reference_density * gravity * std::max(view.still_water_level - view.position[i].y(), 0.0);
+}
+
 namespace {
 
 // Height of the still water above the lowest fluid particle (or the fluid's height without a level).
@@ -85,6 +91,7 @@ std::array<double, 2> resolve_range(const ColourRange& requested, std::optional<
 struct FieldRenderer::Pipeline {
   FrameOptions options;
   Colormap colormap;
+  Colormap wave_colormap;
   OffscreenContext context;  // before the VTK scene, so that it is destroyed after it
   vtkSmartPointer<vtkRenderer> title_renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkTextActor> title_text = make_text(20, true);
@@ -92,22 +99,28 @@ struct FieldRenderer::Pipeline {
   VelocityPanel velocity_alone;    // FrameStyle::velocity
   PressurePanel pressure_beside;   // FrameStyle::side_by_side, left
   VelocityPanel velocity_beside;   // FrameStyle::side_by_side, right
+  PressurePanel wave_alone{PressureQuantity::wave};  // FrameStyle::wave_pressure
   std::optional<FramingWindow> frozen_framing;
   std::optional<std::array<double, 2>> frozen_pressure_range;
   std::optional<std::array<double, 2>> frozen_speed_range;
+  std::optional<std::array<double, 2>> frozen_wave_range;
   FrameLayout layout;
   std::array<double, 2> pressure_range = {0.0, 1.0};
   std::array<double, 2> speed_range = {0.0, 1.0};
+  std::array<double, 2> wave_range = {-1.0, 1.0};
   const VelocityPanel* last_velocity = &velocity_alone;
 
   explicit Pipeline(const FrameOptions& frame_options)
-      : options(frame_options), colormap(frame_options.colormap), context(frame_options.width, frame_options.height) {
+      : options(frame_options),
+        colormap(frame_options.colormap),
+        wave_colormap(frame_options.wave_pressure_colormap),
+        context(frame_options.width, frame_options.height) {
     title_renderer->SetBackground(1.0, 1.0, 1.0);
     title_renderer->AddActor2D(title_text);
     vtkRenderWindow* window = context.window();
     window->AddRenderer(title_renderer);
     for (vtkRenderer* renderer : {pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
-                                  velocity_beside.renderer()}) {
+                                  velocity_beside.renderer(), wave_alone.renderer()}) {
       renderer->DrawOff();
       window->AddRenderer(renderer);
     }
@@ -118,6 +131,7 @@ struct FieldRenderer::Pipeline {
     velocity_alone.renderer()->SetDraw(style == FrameStyle::velocity);
     pressure_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
     velocity_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
+    wave_alone.renderer()->SetDraw(style == FrameStyle::wave_pressure);
   }
 
   FramingWindow framing(const FieldView& view) {
@@ -147,6 +161,11 @@ struct FieldRenderer::Pipeline {
         0.0, round_up_nicely(std::max(1.2 * fastest, 0.1 * std::sqrt(g * depth)))};
     pressure_range = resolve_range(options.pressure_range, frozen_pressure_range, pressure_default, pressure_extent);
     speed_range = resolve_range(options.speed_range, frozen_speed_range, speed_default, speed_extent);
+    const double wave_top = round_up_nicely(0.1 * options.reference_density * g * depth / 1000.0);
+    const double density = options.reference_density;
+    const auto wave_extent = fluid_extent(
+        view, [&view, density, g](std::size_t i) { return wave_pressure(view, i, density, g) / 1000.0; });
+    wave_range = resolve_range(options.wave_pressure_range, frozen_wave_range, {-wave_top, wave_top}, wave_extent);
   }
 
   void place_title(const FieldView& view) {
@@ -179,16 +198,22 @@ RgbaBuffer FieldRenderer::render_in_place(const FieldView& view, FrameStyle styl
   frame.colormap = &p.colormap;
   frame.image_width = p.options.width;
   frame.image_height = p.options.height;
-  PressurePanel* pressure =
-      style == FrameStyle::velocity ? nullptr : (both ? &p.pressure_beside : &p.pressure_alone);
-  VelocityPanel* velocity = style == FrameStyle::pressure ? nullptr : (both ? &p.velocity_beside : &p.velocity_alone);
+  const bool wave = style == FrameStyle::wave_pressure;
+  PressurePanel* pressure = style == FrameStyle::velocity
+                                ? nullptr
+                                : (wave ? &p.wave_alone : (both ? &p.pressure_beside : &p.pressure_alone));
+  VelocityPanel* velocity = style == FrameStyle::pressure || wave
+                                ? nullptr
+                                : (both ? &p.velocity_beside : &p.velocity_alone);
   std::size_t panel = 0;
   if (pressure) {
     frame.layout = &p.layout.panels[panel++];
-    frame.minimum = p.pressure_range[0];
-    frame.maximum = p.pressure_range[1];
+    frame.minimum = wave ? p.wave_range[0] : p.pressure_range[0];
+    frame.maximum = wave ? p.wave_range[1] : p.pressure_range[1];
     frame.heading = both ? "(a) pressure" : "";
+    if (wave) frame.colormap = &p.wave_colormap;
     pressure->update(frame);
+    frame.colormap = &p.colormap;
   }
   if (velocity) {
     frame.layout = &p.layout.panels[panel++];
@@ -220,6 +245,7 @@ const FrameOptions& FieldRenderer::options() const { return pipeline_->options; 
 const FrameLayout& FieldRenderer::layout() const { return pipeline_->layout; }
 std::array<double, 2> FieldRenderer::pressure_range() const { return pipeline_->pressure_range; }
 std::array<double, 2> FieldRenderer::speed_range() const { return pipeline_->speed_range; }
+std::array<double, 2> FieldRenderer::wave_pressure_range() const { return pipeline_->wave_range; }
 double FieldRenderer::reference_speed() const { return pipeline_->last_velocity->reference_speed(); }
 
 void write_field_png(const FieldView& view, FrameStyle style, const std::string& path, const FrameOptions& options) {

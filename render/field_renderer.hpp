@@ -17,6 +17,7 @@ enum class FrameStyle {
   pressure,      // (a) fluid coloured by pressure (kPa), walls grey, still-water line
   velocity,      // (b) arrows on a regular sample grid coloured by speed (m/s), reference arrow
   side_by_side,  // (c) both panels in one picture
+  wave_pressure, // (d) fluid coloured by the wave pressure p - rho g (SWL - z)+ (kPa), diverging colours
 };
 
 enum class RangeMode {
@@ -42,6 +43,11 @@ struct FrameOptions {
   std::string colormap = "viridis";      // see Colormap::names()
   ColourRange pressure_range;            // kPa
   ColourRange speed_range;               // m/s
+  // Wave pressure: the pressure minus the still-water pressure at the particle's height,
+  // p - rho g max(SWL - z, 0), in kPa; the hydrostatic gradient that dominates the total pressure
+  // is gone and what the waves do shows. Fixed default: -r .. r with r = 0.1 rho g depth rounded up.
+  ColourRange wave_pressure_range;       // kPa
+  std::string wave_pressure_colormap = "coolwarm";  // diverging: zero in the middle
   double reference_density = 1000.0;     // kg/m^3, for the default pressure range
   double gravity = 9.81;                 // m/s^2
   double particle_size = 1.5;            // disc diameter in particle spacings (>= 1.42 closes the gaps)
@@ -72,6 +78,7 @@ class FieldRenderer {
   // Colour ranges of the last frame: pressure in kPa, speed in m/s.
   std::array<double, 2> pressure_range() const;
   std::array<double, 2> speed_range() const;
+  std::array<double, 2> wave_pressure_range() const;  // kPa
   // Speed of the reference arrow of the last velocity frame (m/s).
   double reference_speed() const;
 
@@ -79,6 +86,10 @@ class FieldRenderer {
   struct Pipeline;
   std::unique_ptr<Pipeline> pipeline_;
 };
+
+// Wave pressure of particle i (Pa): p - rho g max(SWL - z, 0); the pressure itself without a
+// still-water level (NaN).
+double wave_pressure(const FieldView& view, std::size_t i, double reference_density, double gravity);
 
 // One-off convenience: a renderer for a single picture.
 void write_field_png(const FieldView& view, FrameStyle style, const std::string& path,

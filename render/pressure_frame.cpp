@@ -26,8 +26,9 @@ constexpr RgbColour wall_grey = {0.55, 0.55, 0.55};
 constexpr RgbColour background = {1.0, 1.0, 1.0};
 }
 
-PressurePanel::PressurePanel()
-    : renderer_(vtkSmartPointer<vtkRenderer>::New()),
+PressurePanel::PressurePanel(PressureQuantity quantity)
+    : quantity_(quantity),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()),
       table_(vtkSmartPointer<vtkLookupTable>::New()),
       bar_(make_scalar_bar()),
       time_text_(make_text(14)),
@@ -60,7 +61,12 @@ void PressurePanel::update(const PanelFrame& frame) {
 
   const double spacing = effective_spacing(view);
   const double radius = std::max(0.5 * options.particle_size * spacing, 0.75 / layout.pixels_per_metre);
-  const auto pressure_kpa = [&view](std::size_t i) { return view.pressure ? view.pressure[i] / 1000.0 : 0.0; };
+  const bool wave = quantity_ == PressureQuantity::wave;
+  const double density = options.reference_density, gravity = options.gravity;
+  const auto pressure_kpa = [&view, wave, density, gravity](std::size_t i) {
+    if (!view.pressure) return 0.0;
+    return (wave ? wave_pressure(view, i, density, gravity) : view.pressure[i]) / 1000.0;
+  };
   if (options.smooth_pressure) {
     // The interpolated field replaces the fluid; the walls stay discs drawn by VTK over it.
     fill_particle_layers(view, layout.window, 2.0 * spacing, fluid_, walls_, true, pressure_kpa);
@@ -85,7 +91,7 @@ void PressurePanel::update(const PanelFrame& frame) {
   }
 
   still_water_.update(layout.window, view.still_water_level, std::max(1.5, frame.image_height / 360.0));
-  place_scalar_bar(bar_, table_, "p (kPa)", layout.scalar_bar, layout.panel, frame.image_height);
+  place_scalar_bar(bar_, table_, wave ? "p - p_still (kPa)" : "p (kPa)", layout.scalar_bar, layout.panel, frame.image_height);
   place_heading(time_text_, heading_text_, frame);
   set_panel_camera(renderer_, layout, frame.image_width, frame.image_height);
 }

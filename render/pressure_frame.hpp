@@ -1,4 +1,5 @@
-// The pressure picture (figure 10a): fluid coloured by pressure in kPa, walls grey, still-water line.
+// The pressure picture (figure 10a): fluid coloured by pressure (or wave pressure) in kPa, walls grey,
+// still-water line.
 #pragma once
 
 #include "render/scene_parts.hpp"
@@ -14,9 +15,12 @@
 
 namespace flumelab {
 
+// What the panel colours: the pressure, or the wave pressure (pressure minus still-water pressure).
+enum class PressureQuantity { total, wave };
+
 class PressurePanel {
  public:
-  PressurePanel();
+  explicit PressurePanel(PressureQuantity quantity = PressureQuantity::total);
   vtkRenderer* renderer() const { return renderer_; }
   // Rebuilds the scene for one frame (frame.minimum/maximum: colour range in kPa).
   void update(const PanelFrame& frame);
@@ -27,6 +31,7 @@ class PressurePanel {
  private:
   void update_smooth_field(const PanelFrame& frame, double spacing);
 
+  PressureQuantity quantity_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkLookupTable> table_;
   std::array<double, 2> table_range_ = {std::numeric_limits<double>::quiet_NaN(), 0.0};  // range it was filled for

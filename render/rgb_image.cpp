@@ -135,4 +135,44 @@ RgbImage read_png(const std::string& path) {
   return image;
 }
 
+RgbImage tile_images(const std::vector<std::vector<RgbImage>>& rows, int gap, RgbPixel background) {
+  std::vector<int> row_height(rows.size(), 0), column_width;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < rows[r].size(); ++c) {
+      if (column_width.size() <= c) column_width.resize(c + 1, 0);
+      column_width[c] = std::max(column_width[c], rows[r][c].width);
+      row_height[r] = std::max(row_height[r], rows[r][c].height);
+    }
+  RgbImage out;
+  if (column_width.empty()) return out;
+  gap = std::max(gap, 0);
+  out.width = gap;
+  for (int w : column_width) out.width += w + gap;
+  out.height = gap;
+  for (int h : row_height) out.height += h + gap;
+  out.pixels.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  for (std::size_t k = 0; k < out.pixels.size(); k += 3) {
+    out.pixels[k] = background.red;
+    out.pixels[k + 1] = background.green;
+    out.pixels[k + 2] = background.blue;
+  }
+  int top = gap;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    int left = gap;
+    for (std::size_t c = 0; c < column_width.size(); ++c) {
+      if (c < rows[r].size() && !rows[r][c].empty()) {
+        const RgbImage& picture = rows[r][c];
+        const int x0 = left + (column_width[c] - picture.width) / 2;
+        const int y0 = top + (row_height[r] - picture.height) / 2;
+        for (int y = 0; y < picture.height; ++y)
+          std::copy_n(&picture.pixels[static_cast<std::size_t>(y) * picture.width * 3], picture.width * 3,
+                      &out.pixels[(static_cast<std::size_t>(y0 + y) * out.width + x0) * 3]);
+      }
+      left += column_width[c] + gap;
+    }
+    top += row_height[r] + gap;
+  }
+  return out;
+}
+
 }  // namespace flumelab

@@ -46,6 +46,11 @@ RgbImage to_rgb_image(const RgbaBuffer& buffer);
 // Reads an 8-bit RGB or RGBA PNG file (alpha dropped); throws std::runtime_error on failure.
 RgbImage read_png(const std::string& path);
 
+// Pictures laid out in rows (rows[r][c] at row r, column c), `gap` pixels of `background` between
+// them and around; each row as high as its tallest picture, each column as wide as its widest,
+// smaller pictures centred in their cell. Empty input gives an empty picture.
+RgbImage tile_images(const std::vector<std::vector<RgbImage>>& rows, int gap = 8, RgbPixel background = {255, 255, 255});
+
 // Largest per-channel difference between two colours (0..255).
 int colour_distance(const RgbPixel& a, const RgbPixel& b);
 

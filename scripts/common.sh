@@ -11,6 +11,7 @@ FLUMELAB_PACKAGES=(
   libeigen3-dev libvtk9-dev libosmesa6-dev libimgui-dev libglfw3-dev libhdf5-dev
   catch2 libtomlplusplus-dev libcli11-dev libpng-dev
   libopenmpi-dev openmpi-bin
+  ffmpeg
 )
 
 install_packages() {

@@ -5,6 +5,7 @@
 #pragma once
 #include "engine/sph/solver_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -83,7 +84,17 @@ struct AnalysisSection {
 struct TimeSection {
   Real duration_s = 1.0;
   Real output_interval_s = 0.02;
+  Real snapshot_interval_s = 0.0;     // VTU snapshots and frames; 0 = every output; else a multiple of it
 };
+
+// Outputs per snapshot: 1 without a snapshot interval, else snapshot_interval_s / output_interval_s
+// rounded to the nearest whole number (validate_config refuses an interval that is not a multiple).
+inline int snapshot_stride(const TimeSection& time) {
+  if (!(time.snapshot_interval_s > 0.0) || !(time.output_interval_s > 0.0)) return 1;
+  return std::max(1, static_cast<int>(std::llround(time.snapshot_interval_s / time.output_interval_s)));
+}
+// Time between snapshots (s).
+inline Real snapshot_interval(const TimeSection& time) { return snapshot_stride(time) * time.output_interval_s; }
 
 enum class PictureFraming { flume, structure };        // the whole tank | a window ending at the tank's end
 enum class PressureField { particles, smooth };         // discs | SPH-interpolated on a grid
@@ -99,6 +110,8 @@ struct PictureSection {
   int height_px = 720;
   std::string colormap = "viridis";   // "viridis" | "jet" | "coolwarm" | "greys"
   ColourRangeMode colour_range = ColourRangeMode::fixed;
+  Real wave_pressure_max_kpa = 0.0;   // wave-pressure colours -max .. max; 0 = rho g H of the case's wave
+  std::vector<Real> figure_times_s;   // times of the figure-10 style pictures and figure 11-12 charts
 };
 
 enum class ProbeKind { wave_gauge, wave_gauge_line, pressure, velocity_point, velocity_line };

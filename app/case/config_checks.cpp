@@ -37,6 +37,28 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
                                         "allowed dp <= width/4"});
   if (config.time.output_interval_s > config.time.duration_s && config.time.duration_s > 0.0)
     problems.push_back({"time.output_interval_s", "output interval is longer than time.duration_s"});
+  if (config.time.snapshot_interval_s > 0.0) {
+    const Real ratio = config.time.snapshot_interval_s / config.time.output_interval_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 * std::max(1.0, ratio) || std::round(ratio) < 1.0)
+      problems.push_back({"time.snapshot_interval_s",
+                          "the snapshot interval " + format_number(config.time.snapshot_interval_s) +
+                              " s is not a whole multiple of time.output_interval_s = " +
+                              format_number(config.time.output_interval_s) + " s; allowed 0 (every output) or " +
+                              format_number(config.time.output_interval_s) + " s times 1, 2, 3 ..."});
+  }
+  const Real snapshot_every = snapshot_interval(config.time);
+  for (const Real t : config.picture.figure_times_s) {
+    const Real ratio = t / snapshot_every;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 * std::max(1.0, ratio)) {
+      problems.push_back({"picture.figure_times_s",
+                          "the figure time " + format_number(t) + " s is not a snapshot time (a multiple of " +
+                              format_number(snapshot_every) + " s, from time.snapshot_interval_s or "
+                              "time.output_interval_s); nearest: " +
+                              format_number(std::round(std::floor(ratio) * snapshot_every * 1e9) / 1e9) + " or " +
+                              format_number(std::round(std::ceil(ratio) * snapshot_every * 1e9) / 1e9) + " s"});
+      break;
+    }
+  }
   if (config.damping.start_x_m > 0.0 && config.damping.end_x_m <= config.damping.start_x_m)
     problems.push_back({"damping.end_x_m", "the damping zone must end after damping.start_x_m = " +
                                                format_number(config.damping.start_x_m) + " m"});
@@ -129,6 +151,14 @@ std::vector<ConfigProblem> config_warnings(const CaseConfig& config) {
                                         " is below 8: the wave height is resolved by too few particles and will "
                                         "decay faster (use dp <= H/8 = " +
                                         format_number(config.wavemaker.height_m / 8.0) + " m)"});
+  for (const Real t : config.picture.figure_times_s)
+    if (t > config.time.duration_s * (1.0 + 1e-9)) {
+      warnings.push_back({"picture.figure_times_s", "the figure time " + format_number(t) +
+                                                        " s lies past time.duration_s = " +
+                                                        format_number(config.time.duration_s) +
+                                                        " s: its pictures and charts will be missing"});
+      break;
+    }
   return warnings;
 }
 

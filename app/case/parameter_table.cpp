@@ -75,6 +75,21 @@ Parameter<T> choice(std::string key, std::string label, std::vector<std::pair<st
   return p;
 }
 
+template <class T>
+Parameter<T> number_list(std::string key, std::string label, std::string unit, Real lo, Real hi,
+                         std::string description, std::function<std::vector<Real>&(T&)> field) {
+  Parameter<T> p;
+  p.key = std::move(key);
+  p.label = std::move(label);
+  p.unit = std::move(unit);
+  p.type = ParameterType::number_list;
+  p.minimum = lo;
+  p.maximum = hi;
+  p.description = std::move(description);
+  p.numbers = std::move(field);
+  return p;
+}
+
 const std::vector<std::pair<std::string, bool>> on_off = {{"on", true}, {"off", false}};
 
 std::vector<ParameterSpec> make_table() {
@@ -319,6 +334,15 @@ std::vector<ParameterSpec> make_table() {
                                  "fixed: one range for every frame of a run, so frames compare; automatic: each "
                                  "frame's own range",
                                  [](C& c) -> ColourRangeMode& { return c.picture.colour_range; }),
+      number<C>("picture.wave_pressure_max_kpa", "Wave-pressure colour range", "kPa", 0.0, 1000.0,
+                "wave pressure (p minus the still-water pressure at the particle's height) is coloured from "
+                "-max to +max; 0 = rho g H of the case's wave, rounded up",
+                [](C& c) -> Real& { return c.picture.wave_pressure_max_kpa; }),
+      number_list<C>("picture.figure_times_s", "Figure times", "s", 0.0, 1000.0,
+                     "times of the figure-10 style field pictures and the figure 11-12 velocity charts that "
+                     "`flumelab plot` draws; each a multiple of time.snapshot_interval_s (or of "
+                     "time.output_interval_s without one)",
+                     [](C& c) -> std::vector<Real>& { return c.picture.figure_times_s; }),
 
       text<C>("analysis.gauge_1", "Gauge 1", "first wave gauge of the reflection analysis (seaward)",
               [](C& c) -> std::string& { return c.analysis.gauge_1; }),
@@ -335,6 +359,10 @@ std::vector<ParameterSpec> make_table() {
                 [](C& c) -> Real& { return c.time.duration_s; }),
       number<C>("time.output_interval_s", "Output interval", "s", 1e-4, 100.0, "time between outputs and probe samples",
                 [](C& c) -> Real& { return c.time.output_interval_s; }),
+      number<C>("time.snapshot_interval_s", "Snapshot interval", "s", 0.0, 100.0,
+                "time between VTU snapshots and rendered frames; 0 = every output; else a whole multiple of "
+                "time.output_interval_s (probes keep sampling every output)",
+                [](C& c) -> Real& { return c.time.snapshot_interval_s; }),
   };
 }
 

@@ -39,6 +39,30 @@ std::string unquoted(const std::string& text) {
   return text;
 }
 
+// "[6.54, 6.96]" or "6.54,6.96" as numbers; false when an element is not a number.
+bool parse_number_list(const std::string& text, std::vector<Real>* values) {
+  std::string body = text;
+  const auto first = body.find_first_not_of(" \t");
+  const auto last = body.find_last_not_of(" \t");
+  body = first == std::string::npos ? std::string() : body.substr(first, last - first + 1);
+  if (body.size() >= 2 && body.front() == '[' && body.back() == ']') body = body.substr(1, body.size() - 2);
+  values->clear();
+  if (body.find_first_not_of(" \t") == std::string::npos) return true;
+  std::size_t start = 0;
+  while (start <= body.size()) {
+    const std::size_t comma = std::min(body.find(',', start), body.size());
+    std::string element = body.substr(start, comma - start);
+    const auto a = element.find_first_not_of(" \t");
+    const auto b = element.find_last_not_of(" \t");
+    element = a == std::string::npos ? std::string() : element.substr(a, b - a + 1);
+    double v = 0.0;
+    if (!parse_number(element, &v)) return false;
+    values->push_back(v);
+    start = comma + 1;
+  }
+  return true;
+}
+
 }  // namespace
 
 template <class Target>
@@ -48,6 +72,7 @@ std::string Parameter<Target>::type_name() const {
     case ParameterType::integer: return "integer";
     case ParameterType::text:
     case ParameterType::choice: return "string";
+    case ParameterType::number_list: return "array of numbers";
   }
   return "?";
 }
@@ -61,6 +86,7 @@ std::string Parameter<Target>::allowed() const {
     for (std::size_t k = 0; k < choices.size(); ++k) s << (k ? ", " : " ") << '"' << choices[k] << '"';
     return s.str();
   }
+  if (type == ParameterType::number_list) s << "an array of numbers, each ";
   s << "[" << minimum << ", " << maximum << "]";
   if (!unit.empty()) s << " " << unit;
   if (optional()) s << ", or unset (" << automatic << ")";
@@ -78,6 +104,11 @@ std::string Parameter<Target>::value_string(const Target& target) const {
       const int k = choice_index(target);
       return quoted_string(k >= 0 && k < static_cast<int>(choices.size()) ? choices[k] : "?");
     }
+    case ParameterType::number_list: {
+      std::string out = "[";
+      for (std::size_t k = 0; k < numbers(t).size(); ++k) out += (k ? ", " : "") + format_number(numbers(t)[k]);
+      return out + "]";
+    }
   }
   return "";
 }
@@ -93,6 +124,12 @@ std::string Parameter<Target>::check(const Target& target) const {
   } else if (type == ParameterType::integer) {
     const int v = integer(t);
     if (v < minimum || v > maximum) m << "value " << v << " is outside the allowed range " << allowed();
+  } else if (type == ParameterType::number_list) {
+    for (const Real v : numbers(t))
+      if (!std::isfinite(v) || v < minimum || v > maximum) {
+        m << "element " << v << " is outside the allowed range " << allowed();
+        break;
+      }
   }
   return m.str();
 }
@@ -134,6 +171,17 @@ std::string Parameter<Target>::set_from_text(Target& target, const std::string& 
           return "";
         }
       return "value \"" + value + "\" is not " + allowed();
+    }
+    case ParameterType::number_list: {
+      std::vector<Real> values;
+      if (!parse_number_list(text_value, &values))
+        return "\"" + text_value + "\" is not a list of numbers (write 6.54,6.96 or [6.54, 6.96]); allowed " + allowed();
+      Target copy = target;
+      numbers(copy) = values;
+      const std::string problem = check(copy);
+      if (!problem.empty()) return problem;
+      numbers(target) = values;
+      return "";
     }
   }
   return "unknown parameter type";

@@ -18,7 +18,8 @@ class PresetError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ParameterType { number, integer, text, choice };
+// number_list: a TOML array of numbers, each in [minimum, maximum] (e.g. picture times).
+enum class ParameterType { number, integer, text, choice, number_list };
 
 // One key of a table whose values live in a Target (CaseConfig for sections, ProbeSpec for [[probe]]).
 template <class Target>
@@ -37,12 +38,13 @@ struct Parameter {
   std::function<Real&(Target&)> number;
   std::function<int&(Target&)> integer;
   std::function<std::string&(Target&)> text;
+  std::function<std::vector<Real>&(Target&)> numbers;  // number_list
   std::function<int(const Target&)> choice_index;       // position of the value in `choices`
   std::function<void(Target&, int)> set_choice_index;
 
   std::string section() const { return key.substr(0, key.find('.')); }
   std::string name() const { return key.substr(key.find('.') + 1); }
-  std::string type_name() const;    // "number", "integer", "string"
+  std::string type_name() const;    // "number", "integer", "string", "array of numbers"
   std::string allowed() const;      // "[a, b] m" or "one of \"a\", \"b\""
   bool optional() const { return !automatic.empty(); }
   // The value as a TOML literal ("" for an unset optional number).
@@ -50,7 +52,8 @@ struct Parameter {
   // The value's problem, or "" when it is in range / one of the choices.
   std::string check(const Target& target) const;
   // Sets the value from text as written after `--set key=`: a number, an integer, or a string with
-  // or without quotes; "unset" for an optional number. Returns "" or a sentence naming what is wrong
+  // or without quotes; "unset" for an optional number; numbers separated by commas (with or without
+  // brackets) for a list, "[]" for an empty one. Returns "" or a sentence naming what is wrong
   // (the value is then unchanged).
   std::string set_from_text(Target& target, const std::string& text) const;
 };

@@ -65,6 +65,30 @@ void read_value(const Parameter<Target>& spec, const std::string& shown_key, con
         errors.push_back(where + " must be a string, " + spec.allowed());
       }
       break;
+    case ParameterType::number_list: {
+      const toml::array* array = node.as_array();
+      std::vector<Real> values;
+      bool numeric = array != nullptr;
+      if (array)
+        for (const toml::node& element : *array) {
+          if (auto v = element.value<double>(); v && (element.is_floating_point() || element.is_integer()))
+            values.push_back(*v);
+          else
+            numeric = false;
+        }
+      if (!numeric) {
+        errors.push_back(where + " must be " + spec.allowed() + ", e.g. [6.54, 6.96]");
+        break;
+      }
+      Target copy = target;
+      spec.numbers(copy) = values;
+      const std::string problem = spec.check(copy);
+      if (problem.empty())
+        spec.numbers(target) = values;
+      else
+        errors.push_back(where + ": " + problem);
+      break;
+    }
   }
 }
 

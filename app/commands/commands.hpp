@@ -17,7 +17,7 @@ struct RunOptions {
   bool quiet = false;
   bool overwrite = false;
   bool no_vtu = false;      // VTU snapshots (vtu/, run.pvd) are written unless set
-  bool render = false;      // also render frames/ (pressure, velocity, panel PNGs) during the run
+  bool render = false;      // also render frames/ (pressure, velocity, panel, wave_pressure PNGs) during the run
 };
 int run_command(const RunOptions& options);
 
@@ -34,6 +34,22 @@ struct RenderOptions {
   double fps = 0.0;               // frames per second of the video; 0: real time (clamped to 1..60)
 };
 int render_command(const RenderOptions& options);
+
+// `flumelab figures RUN_DIR`: RUN_DIR/figures/ with the paper's figure 10 (total pressure, wave
+// pressure and velocity around the structure, a row per figure time: figure10.png and each panel
+// alone) and figures 11-12 (u and w against height on each velocity line: velocity_<probe>.png and
+// .csv). Exit 0 ok, 1 I/O failure, 2 bad input (no preset.toml, no figure times, a time that is not
+// a snapshot).
+struct FiguresOptions {
+  std::string run_directory;
+  std::vector<double> times;      // empty: the preset's picture.figure_times_s
+  int panel_width = 960;          // pixels of each field picture
+  int panel_height = 640;
+  int chart_width = 640;          // pixels of each velocity chart
+  int chart_height = 720;
+  bool quiet = false;             // no list of files and water levels
+};
+int figures_command(const FiguresOptions& options);
 
 // `flumelab plot RUN_DIR`: plots/ with every probe's time series and the linear theory where it applies.
 struct PlotOptions {

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,6 +65,20 @@ FrameOptions case_frame_options(const CaseConfig& config, FrameOptions options) 
   if (config.picture.colour_range == ColourRangeMode::automatic) {
     options.pressure_range.mode = RangeMode::automatic;
     options.speed_range.mode = RangeMode::automatic;
+    options.wave_pressure_range.mode = RangeMode::automatic;
+  }
+  ColourRange& wave_range = options.wave_pressure_range;
+  if (wave_range.mode == RangeMode::fixed && std::isnan(wave_range.maximum)) {
+    // +-rho g H: the wave pressure at still water under a crest of height H at a wall (a standing
+    // wave's antinode); more where the waves run up or slam.
+    double top = config.picture.wave_pressure_max_kpa;
+    if (!(top > 0.0) && config.wavemaker.type != WavemakerType::none && config.wavemaker.height_m > 0.0)
+      top = round_up_nicely(config.physics.rest_density_kg_m3 * config.physics.gravity_m_s2 * config.wavemaker.height_m /
+                            1000.0);
+    if (top > 0.0) {
+      wave_range.minimum = -top;
+      wave_range.maximum = top;
+    }
   }
   ColourRange& speed = options.speed_range;
   if (speed.mode != RangeMode::fixed || !std::isnan(speed.maximum)) return options;
@@ -117,6 +132,7 @@ const char* frame_style_name(FrameStyle style) {
     case FrameStyle::pressure: return "pressure";
     case FrameStyle::velocity: return "velocity";
     case FrameStyle::side_by_side: return "panel";
+    case FrameStyle::wave_pressure: return "wave_pressure";
   }
   return "frame";
 }
@@ -125,6 +141,7 @@ bool parse_frame_style(const std::string& name, FrameStyle* style) {
   if (name == "pressure") *style = FrameStyle::pressure;
   else if (name == "velocity") *style = FrameStyle::velocity;
   else if (name == "panel" || name == "side-by-side") *style = FrameStyle::side_by_side;
+  else if (name == "wave-pressure" || name == "wave_pressure") *style = FrameStyle::wave_pressure;
   else return false;
   return true;
 }
@@ -136,7 +153,8 @@ std::string frame_file_name(FrameStyle style, int index) {
 }
 
 const std::vector<FrameStyle>& all_frame_styles() {
-  static const std::vector<FrameStyle> styles = {FrameStyle::pressure, FrameStyle::velocity, FrameStyle::side_by_side};
+  static const std::vector<FrameStyle> styles = {FrameStyle::pressure, FrameStyle::velocity, FrameStyle::side_by_side,
+                                                 FrameStyle::wave_pressure};
   return styles;
 }
 
@@ -160,14 +178,16 @@ void write_boundary_vtu(const FieldView& view, const std::string& path) {
   write_vtu(boundary.view(), path);
 }
 
-VtuOutput::VtuOutput(const std::string& run_directory, std::string title, double still_water_level)
+VtuOutput::VtuOutput(const std::string& run_directory, std::string title, double still_water_level, int stride)
     : run_directory_(run_directory),
       title_(std::move(title)),
       still_water_level_(still_water_level),
       series_((fs::path(run_directory) / "vtu").string()),
-      run_collection_((fs::path(run_directory) / "run.pvd").string()) {}
+      run_collection_((fs::path(run_directory) / "run.pvd").string()),
+      stride_(std::max(1, stride)) {}
 
-void VtuOutput::on_output(const Simulation& simulation, int) {
+void VtuOutput::on_output(const Simulation& simulation, int output_index) {
+  if (output_index % stride_ != 0) return;
   const auto start = Clock::now();
   const FieldView view = simulation_view(simulation, title_, still_water_level_);
   if (!boundary_written_) {
@@ -180,6 +200,26 @@ void VtuOutput::on_output(const Simulation& simulation, int) {
   milliseconds_ += elapsed_ms(start);
 }
 
+std::vector<RunSnapshot> run_snapshots(const std::string& run_directory) {
+  const fs::path run(run_directory);
+  std::vector<RunSnapshot> snapshots;
+  for (const fs::path& collection : {run / "run.pvd", run / "vtu" / "particles.pvd"}) {
+    if (!fs::is_regular_file(collection)) continue;
+    for (const PvdEntry& entry : read_pvd(collection.string()))
+      snapshots.push_back({entry.time, (collection.parent_path() / entry.file).string()});
+    if (!snapshots.empty()) return snapshots;
+  }
+  const fs::path folder = run / "vtu";
+  if (fs::is_directory(folder)) {
+    const std::regex step(R"(particles_\d+\.vtu)");
+    for (const auto& file : fs::directory_iterator(folder))
+      if (std::regex_match(file.path().filename().string(), step)) snapshots.push_back({0.0, file.path().string()});
+    std::sort(snapshots.begin(), snapshots.end(),
+              [](const RunSnapshot& a, const RunSnapshot& b) { return a.path < b.path; });
+  }
+  return snapshots;
+}
+
 // ---- frames --------------------------------------------------------------------------------------
 
 FrameOutput::FrameOutput(const std::string& run_directory, std::string title, double still_water_level,
@@ -188,6 +228,7 @@ FrameOutput::FrameOutput(const std::string& run_directory, std::string title, do
       title_(std::move(title)),
       still_water_level_(still_water_level),
       styles_(options.styles),
+      stride_(std::max(1, options.stride)),
       renderer_(options.frame) {
   fs::create_directories(directory_);
 }
@@ -208,7 +249,8 @@ void FrameOutput::finish() {
 }
 
 void FrameOutput::on_output(const Simulation& simulation, int output_index) {
-  write_frames(simulation_view(simulation, title_, still_water_level_), output_index);
+  if (output_index % stride_ != 0) return;
+  write_frames(simulation_view(simulation, title_, still_water_level_), output_index / stride_);
 }
 
 void FrameOutput::on_finish(const Simulation&) { finish(); }
@@ -220,12 +262,13 @@ void VisualOutputs::attach(const FlumeCase& flume, const RunDirectory& directory
   const std::string title = case_title(config);
   const double still_water = still_water_line(config);
   if (options_.vtu) {
-    vtu_ = std::make_unique<VtuOutput>(directory.path(), title, still_water);
+    vtu_ = std::make_unique<VtuOutput>(directory.path(), title, still_water, snapshot_stride(config.time));
     runner.add_observer(*vtu_);
   }
   if (options_.frames) {
     FrameOutputOptions frame_options = options_.frame_options;
     frame_options.frame = case_frame_options(config, frame_options.frame);
+    frame_options.stride = snapshot_stride(config.time);
     frames_ = std::make_unique<FrameOutput>(directory.path(), title, still_water, frame_options);
     runner.add_observer(*frames_);
   }

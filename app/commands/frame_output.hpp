@@ -26,7 +26,8 @@ std::string case_title(const CaseConfig& config);
 // picture.speed_max_m_s when set; else, for wave cases, 0 .. the linear standing wave's surface
 // speed H omega / tanh(kd) rounded up (the renderer's own default, taken from the still water of
 // the first frame, would clip every wave), and for a dam break 0 .. sqrt(2 g d) rounded up.
-// Pressure keeps the renderer's default, 0 .. rho g d rounded up.
+// Pressure keeps the renderer's default, 0 .. rho g d rounded up. Wave pressure: -r .. r with r =
+// picture.wave_pressure_max_kpa, else rho g H of the case's wave rounded up.
 FrameOptions case_frame_options(const CaseConfig& config, FrameOptions options = {});
 
 // The still-water line of a case's pictures: the depth, or NaN for a dam break's column.
@@ -36,9 +37,11 @@ double still_water_line(const CaseConfig& config);
 // copies), dp, h and the still-water line. Valid until the simulation steps.
 FieldView simulation_view(const Simulation& simulation, const std::string& title, double still_water_level);
 
-// The styles of a frame and their file names: pressure_00042.png, velocity_00042.png, panel_00042.png.
+// The styles of a frame and their file names: pressure_00042.png, velocity_00042.png, panel_00042.png,
+// wave_pressure_00042.png.
 const char* frame_style_name(FrameStyle style);
-// Parses "pressure", "velocity", "panel" (also "side-by-side"); false for anything else.
+// Parses "pressure", "velocity", "panel" (also "side-by-side"), "wave-pressure" (also
+// "wave_pressure"); false for anything else.
 bool parse_frame_style(const std::string& name, FrameStyle* style);
 std::string frame_file_name(FrameStyle style, int index);
 const std::vector<FrameStyle>& all_frame_styles();
@@ -48,9 +51,11 @@ const std::vector<FrameStyle>& all_frame_styles();
 // arrays pressure, velocity, speed, density, kind) through render's VtuSeriesWriter, which also keeps
 // RUN_DIR/vtu/particles.pvd; RUN_DIR/run.pvd lists the same steps; RUN_DIR/vtu/boundary.vtu holds the
 // boundary particles (walls, structure, paddle at t = 0), written once at the first output.
+//
+// With a stride k > 1 (time.snapshot_interval_s) only every k-th output is written (output 0, k, 2k ...).
 class VtuOutput : public RunObserver {
  public:
-  VtuOutput(const std::string& run_directory, std::string title, double still_water_level);
+  VtuOutput(const std::string& run_directory, std::string title, double still_water_level, int stride = 1);
   void on_output(const Simulation& simulation, int output_index) override;
 
   std::size_t steps() const { return series_.entries().size(); }
@@ -64,8 +69,18 @@ class VtuOutput : public RunObserver {
   VtuSeriesWriter series_;
   PvdAppender run_collection_;
   bool boundary_written_ = false;
+  int stride_ = 1;
   double milliseconds_ = 0.0;
 };
+
+// A saved snapshot of a run: its time and .vtu path.
+struct RunSnapshot {
+  double time = 0.0;
+  std::string path;
+};
+// The run's snapshots in order: RUN_DIR/run.pvd, else RUN_DIR/vtu/particles.pvd, else
+// vtu/particles_*.vtu by name (times 0); empty when there are none. Throws on an unreadable .pvd.
+std::vector<RunSnapshot> run_snapshots(const std::string& run_directory);
 
 // Writes the boundary particles (kind != fluid) of a view as one .vtu file.
 void write_boundary_vtu(const FieldView& view, const std::string& path);
@@ -73,10 +88,12 @@ void write_boundary_vtu(const FieldView& view, const std::string& path);
 struct FrameOutputOptions {
   FrameOptions frame;                      // size, colour map; ranges fixed for the whole run by default
   std::vector<FrameStyle> styles = all_frame_styles();
+  int stride = 1;                          // render every stride-th output (time.snapshot_interval_s)
 };
 
 // Renders RUN_DIR/frames/<style>_NNNNN.png for every output with one FieldRenderer for the whole run
-// (fixed colour ranges and framing, taken from the first frame). NNNNN is the output index. The
+// (fixed colour ranges and framing, taken from the first frame). NNNNN is the snapshot index (the
+// output index over the stride), so the frames of a run are numbered without gaps for ffmpeg. The
 // PNG files are encoded on a background thread (BackgroundPngWriter): the run goes on while the
 // last pictures of an output are compressed; finish() (called at the run's end) waits for them.
 class FrameOutput : public RunObserver {
@@ -102,6 +119,7 @@ class FrameOutput : public RunObserver {
   std::string title_;
   double still_water_level_;
   std::vector<FrameStyle> styles_;
+  int stride_ = 1;
   FieldRenderer renderer_;
   BackgroundPngWriter writer_{3};  // one output's pictures
   int frames_ = 0;

@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -30,31 +29,6 @@ namespace flumelab {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A snapshot to render: its .vtu path and time.
-struct Snapshot {
-  double time = 0.0;
-  std::string path;
-};
-
-// The run's snapshots: RUN_DIR/run.pvd, else RUN_DIR/vtu/particles.pvd, else vtu/particles_*.vtu.
-std::vector<Snapshot> find_snapshots(const fs::path& run_directory) {
-  std::vector<Snapshot> snapshots;
-  for (const fs::path& collection : {run_directory / "run.pvd", run_directory / "vtu" / "particles.pvd"}) {
-    if (!fs::is_regular_file(collection)) continue;
-    for (const PvdEntry& entry : read_pvd(collection.string()))
-      snapshots.push_back({entry.time, (collection.parent_path() / entry.file).string()});
-    if (!snapshots.empty()) return snapshots;
-  }
-  const fs::path folder = run_directory / "vtu";
-  if (fs::is_directory(folder)) {
-    const std::regex step(R"(particles_\d+\.vtu)");
-    for (const auto& file : fs::directory_iterator(folder))
-      if (std::regex_match(file.path().filename().string(), step)) snapshots.push_back({0.0, file.path().string()});
-    std::sort(snapshots.begin(), snapshots.end(), [](const Snapshot& a, const Snapshot& b) { return a.path < b.path; });
-  }
-  return snapshots;
-}
 
 // Full path of an executable found on PATH, or empty.
 std::string find_on_path(const std::string& name) {
@@ -87,7 +61,7 @@ int run_program(const std::string& program, const std::vector<std::string>& argu
 }
 
 // Frames per second of real time: one snapshot per output interval, clamped to 1..60.
-double real_time_fps(const std::vector<Snapshot>& snapshots) {
+double real_time_fps(const std::vector<RunSnapshot>& snapshots) {
   if (snapshots.size() < 2) return 10.0;
   const double interval = (snapshots.back().time - snapshots.front().time) / (snapshots.size() - 1);
   if (!(interval > 0.0)) return 25.0;
@@ -108,7 +82,7 @@ int render_command(const RenderOptions& options) {
   } else {
     FrameStyle style;
     if (!parse_frame_style(options.style, &style)) {
-      std::cerr << "flumelab render: bad input: --style " << options.style << " (pressure, velocity, panel or all)\n";
+      std::cerr << "flumelab render: bad input: --style " << options.style << " (pressure, velocity, panel, wave-pressure or all)\n";
       return 2;
     }
     styles = {style};
@@ -120,9 +94,9 @@ int render_command(const RenderOptions& options) {
     std::cerr << ")\n";
     return 2;
   }
-  std::vector<Snapshot> snapshots;
+  std::vector<RunSnapshot> snapshots;
   try {
-    snapshots = find_snapshots(run_directory);
+    snapshots = run_snapshots(run_directory.string());
   } catch (const std::exception& e) {
     std::cerr << "flumelab render: " << e.what() << "\n";
     return 1;

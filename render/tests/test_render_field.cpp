@@ -275,3 +275,93 @@ TEST_CASE("frame time for 40 000 particles at 1280x720", "[render][timing]") {
   std::printf("[render timing] %zu particles, 1280x720, pressure with the SPH-interpolated field: %.1f ms/frame\n",
               tank.size(), smooth_ms);
 }
+
+TEST_CASE("wave-pressure frame colours p - rho g (SWL - z) with the diverging map, zero in the middle", "[render][pressure]") {
+  // A still tank plus a linear wave's dynamic pressure rho g a cosh(kz)/cosh(kd) cos(kx) (a = 0.05 m,
+  // L = 2 m): the total pressure is 98 % hydrostatic, the wave pressure is that term alone.
+  FieldSnapshot tank = test_fields::hydrostatic_tank();
+  const double rho = test_fields::water_density, g = test_fields::gravity, depth = 1.0, a = 0.05;
+  const double k = 2.0 * M_PI / 2.0;
+  const auto dynamic = [&](double x, double z) { return rho * g * a * std::cosh(k * z) / std::cosh(k * depth) * std::cos(k * x); };
+  for (std::size_t i = 0; i < tank.size(); ++i)
+    if (tank.kind[i] == particle_kind::fluid) tank.pressure[i] += dynamic(tank.position[i].x(), tank.position[i].y());
+
+  SECTION("the pure function: exact to rounding, the pressure itself above still water and without a level") {
+    const FieldView view = tank.view();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < tank.size(); ++i) {
+      if (tank.kind[i] != particle_kind::fluid) continue;
+      const double expected = dynamic(tank.position[i].x(), tank.position[i].y());
+      worst = std::max(worst, std::abs(wave_pressure(view, i, rho, g) - expected));
+    }
+    INFO("largest difference " << worst << " Pa");
+    CHECK(worst < 1e-9);
+    FieldSnapshot high = tank;
+    high.position[0].y() = depth + 0.1;
+    CHECK(wave_pressure(high.view(), 0, rho, g) == high.pressure[0]);
+    high.still_water_level = std::nan("");
+    CHECK(wave_pressure(high.view(), 5, rho, g) == high.pressure[5]);
+  }
+
+  SECTION("pixels over particles have the coolwarm colour of the wave pressure") {
+    FrameOptions options = hydrostatic_options();
+    const double top = 0.5;  // kPa; the wave term reaches rho g a = 0.49 kPa at the surface
+    options.wave_pressure_range = {RangeMode::fixed, -top, top};
+    FieldRenderer renderer(options);
+    const RgbImage image = renderer.render(tank.view(), FrameStyle::wave_pressure);
+    write_png(image, output_path("wave_pressure.png"));
+    REQUIRE(renderer.layout().panels.size() == 1);
+    CHECK(renderer.wave_pressure_range()[0] == -top);
+    CHECK(renderer.wave_pressure_range()[1] == top);
+    const PanelLayout& panel = renderer.layout().panels[0];
+    const Colormap map("coolwarm");
+    const double dx = tank.particle_spacing;
+    int checked = 0;
+    for (const auto& [i, j] : std::vector<std::pair<int, int>>{{10, 95}, {50, 90}, {100, 95}, {150, 60}, {200, 97}, {330, 80}}) {
+      const double x = (i + 0.5) * dx, z = (j + 0.5) * dx;
+      const double wave_kpa = dynamic(x, z) / 1000.0;
+      const RgbPixel expected = to_pixel(map.colour(wave_kpa, -top, top));
+      const RgbPixel actual = pixel_at(image, panel, x, z);
+      INFO("x = " << x << ", z = " << z << ", wave pressure " << wave_kpa << " kPa: rgb " << int(actual.red) << " "
+                  << int(actual.green) << " " << int(actual.blue) << " expected " << int(expected.red) << " "
+                  << int(expected.green) << " " << int(expected.blue));
+      CHECK(colour_distance(actual, expected) <= 3);
+      ++checked;
+    }
+    CHECK(checked == 6);
+    // Under the crest (x = 0) warm, under the trough (x = 1 m) cool: red above blue and the reverse.
+    const RgbPixel crest = pixel_at(image, panel, 0.105, 0.955), trough = pixel_at(image, panel, 1.005, 0.955);
+    CHECK(crest.red > crest.blue + 60);
+    CHECK(trough.blue > trough.red + 60);
+  }
+
+  SECTION("the default fixed range is symmetric: +-0.1 rho g depth rounded up") {
+    FieldRenderer renderer(hydrostatic_options());
+    renderer.render(tank.view(), FrameStyle::wave_pressure);
+    CHECK(renderer.wave_pressure_range()[0] == Approx(-1.0));
+    CHECK(renderer.wave_pressure_range()[1] == Approx(1.0));
+  }
+}
+
+TEST_CASE("tile_images lays pictures out in rows and columns with gaps", "[render]") {
+  auto filled = [](int width, int height, std::uint8_t value) {
+    RgbImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.assign(static_cast<std::size_t>(width) * height * 3, value);
+    return image;
+  };
+  const RgbImage out = tile_images({{filled(10, 6, 10), filled(4, 4, 20)}, {filled(8, 8, 30)}}, 2, {255, 255, 255});
+  REQUIRE(out.width == 2 + 10 + 2 + 4 + 2);
+  REQUIRE(out.height == 2 + 6 + 2 + 8 + 2);
+  CHECK(out.at(0, 0).red == 255);
+  CHECK(out.at(2, 2).red == 10);        // first picture's corner
+  CHECK(out.at(11, 7).red == 10);       // its last pixel
+  CHECK(out.at(12, 7).red == 255);      // the gap
+  CHECK(out.at(14, 3).red == 20);       // second picture, centred in its 6-high cell (rows 3..6)
+  CHECK(out.at(14, 2).red == 255);
+  CHECK(out.at(3, 10).red == 30);       // second row, centred in the 10-wide column (columns 3..10)
+  CHECK(out.at(2, 10).red == 255);
+  CHECK(out.at(15, 12).red == 255);     // no picture in row 2, column 2
+  CHECK(tile_images({}).empty());
+}

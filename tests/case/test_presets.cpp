@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace flumelab;
@@ -103,4 +104,57 @@ TEST_CASE("Every parameter is declared with a label, a description and a sane ra
     if (p.type == ParameterType::number || p.type == ParameterType::integer) REQUIRE(p.minimum < p.maximum);
     if (p.type == ParameterType::choice) REQUIRE(p.choices.size() >= 2);
   }
+}
+
+TEST_CASE("A list of numbers: figure times from a preset, from --set, written back, checked", "[presets]") {
+  const CaseConfig config = parse_preset("[time]\nduration_s = 8.0\n[picture]\nfigure_times_s = [6.54, 6.96]\n", "case.toml");
+  REQUIRE(config.picture.figure_times_s == std::vector<Real>{6.54, 6.96});
+  // The preset as run carries the list and reads back to the same numbers.
+  const CaseConfig again = parse_preset(write_preset(config), "preset.toml");
+  CHECK(again.picture.figure_times_s == config.picture.figure_times_s);
+  CHECK(write_preset(config).find("figure_times_s = [6.54, 6.96]") != std::string::npos);
+
+  CaseConfig overridden = config;
+  apply_overrides(overridden, {"picture.figure_times_s=1.2,2.4"}, "--set");
+  CHECK(overridden.picture.figure_times_s == std::vector<Real>{1.2, 2.4});
+  apply_overrides(overridden, {"picture.figure_times_s=[]"}, "--set");
+  CHECK(overridden.picture.figure_times_s.empty());
+  try {
+    apply_overrides(overridden, {"picture.figure_times_s=1.2,soon"}, "--set");
+    FAIL("a list with a word was accepted");
+  } catch (const PresetError& e) {
+    CHECK(std::string(e.what()).find("--set: key 'picture.figure_times_s': \"1.2,soon\" is not a list of numbers") !=
+          std::string::npos);
+  }
+  CHECK(overridden.picture.figure_times_s.empty());  // unchanged by the refused value
+
+  CHECK(error_of("[picture]\nfigure_times_s = 6.54\n").find("must be an array of numbers, each [0, 1000] s") !=
+        std::string::npos);
+  CHECK(error_of("[picture]\nfigure_times_s = [1.0, \"late\"]\n").find("key 'picture.figure_times_s'") !=
+        std::string::npos);
+  CHECK(error_of("[picture]\nfigure_times_s = [1.0, -2.0]\n").find("element -2 is outside the allowed range") !=
+        std::string::npos);
+}
+
+TEST_CASE("Snapshot interval: a whole multiple of the output interval, figure times on snapshots", "[presets]") {
+  const std::string base = "[time]\nduration_s = 8.0\noutput_interval_s = 0.02\n";
+  const CaseConfig config = parse_preset(base + "snapshot_interval_s = 0.06\n", "case.toml");
+  CHECK(snapshot_stride(config.time) == 3);
+  CHECK(snapshot_interval(config.time) == Approx(0.06));
+  CHECK(snapshot_stride(parse_preset(base, "case.toml").time) == 1);
+
+  const std::string uneven = error_of(base + "snapshot_interval_s = 0.05\n");
+  CHECK(uneven.find("time.snapshot_interval_s") != std::string::npos);
+  CHECK(uneven.find("not a whole multiple of time.output_interval_s = 0.02 s") != std::string::npos);
+
+  // 6.54 = 109 x 0.06 and 6.96 = 116 x 0.06 are snapshot times; 6.5 is not (nearest 6.48 or 6.54).
+  CHECK_NOTHROW(parse_preset(base + "snapshot_interval_s = 0.06\n[picture]\nfigure_times_s = [6.54, 6.96]\n", "case.toml"));
+  const std::string off = error_of(base + "snapshot_interval_s = 0.06\n[picture]\nfigure_times_s = [6.5]\n");
+  CHECK(off.find("picture.figure_times_s") != std::string::npos);
+  CHECK(off.find("nearest: 6.48 or 6.54 s") != std::string::npos);
+
+  const CaseConfig late = parse_preset(base + "[picture]\nfigure_times_s = [9.0]\n", "case.toml");
+  const auto warnings = config_warnings(late);
+  CHECK(std::count_if(warnings.begin(), warnings.end(),
+                      [](const ConfigProblem& w) { return w.key == "picture.figure_times_s"; }) == 1);
 }
