@@ -2,6 +2,7 @@
 #include "app/case/flume_case.hpp"
 #include "app/case/parameters.hpp"
 #include "app/case/probe_tables.hpp"
+#include "app/case/reflection_report.hpp"
 
 #include "engine/waves/linear_wave_theory.hpp"
 
@@ -151,6 +152,22 @@ std::vector<ConfigProblem> config_warnings(const CaseConfig& config) {
                                         " is below 8: the wave height is resolved by too few particles and will "
                                         "decay faster (use dp <= H/8 = " +
                                         format_number(config.wavemaker.height_m / 8.0) + " m)"});
+  if (config.wavemaker.type == WavemakerType::piston && !config.analysis.gauge_1.empty() &&
+      !config.analysis.gauge_2.empty() && !(config.analysis.window_start_s > 0.0)) {
+    try {
+      const Real start = automatic_window_start(config);
+      const Real period = config.wavemaker.period_s;
+      if (config.time.duration_s < start + 2.0 * period - 1e-9)
+        warnings.push_back({"time.duration_s",
+                            "the reflection analysis's automatic window opens at " + format_number(std::round(start * 100) / 100) +
+                                " s (the ramp, the reflected wave's way back to the paddle, one period) and the run ends at " +
+                                format_number(config.time.duration_s) + " s: K_r and the pressure extremes need at least " +
+                                format_number(std::ceil(start + 3.0 * period)) +
+                                " s (time.duration_s), or an earlier analysis.window_start_s"});
+    } catch (const std::exception&) {
+      // no linear wave or no layout: validate_config reports it
+    }
+  }
   for (const Real t : config.picture.figure_times_s)
     if (t > config.time.duration_s * (1.0 + 1e-9)) {
       warnings.push_back({"picture.figure_times_s", "the figure time " + format_number(t) +

@@ -90,6 +90,16 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
   settings.reference_position = layout.open_water_end_x;
   report.window_start = settings.window_start;
   report.window_end = settings.window_end;
+  if (settings.window_end - settings.window_start < 2.0 * settings.period - 1e-9)
+    throw std::runtime_error(
+        "the analysis window " + format_number(std::round(settings.window_start * 100.0) / 100.0) + " - " +
+        format_number(std::round(settings.window_end * 100.0) / 100.0) +
+        " s holds less than two periods (2 T = " + format_number(2.0 * settings.period) + " s)" +
+        (window_start > 0.0 ? std::string()
+                            : std::string(": the automatic window opens after the ramp, the reflected wave's way back "
+                                          "to the paddle and one period; run until at least ") +
+                                  format_number(std::ceil(settings.window_start + 3.0 * settings.period)) +
+                                  " s (time.duration_s) or set analysis.window_start_s"));
   if (records.size() >= 2) {
     report.two_gauge = goda_suzuki_two_gauge(records[0], records[1], settings);
     report.has_two_gauge = true;

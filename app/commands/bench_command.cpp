@@ -45,7 +45,9 @@ struct BenchResult {
   double bytes_per_particle() const { return static_cast<double>(memory_bytes) / static_cast<double>(particles); }
   // Figure 9 of the paper: 16 cases of 12 s in the 6 m flume at dp = 0.01 m. Particles scale as
   // dp^-2 and steps as dp^-1, so a bench at another dp is scaled by (dp / 0.01)^3.
-  double figure9_sweep_estimate_s() const { return 16.0 * 12.0 * wall_per_sim_s() * std::pow(dp / 0.01, 3.0); }
+  // presets/sweeps/fig9-B.toml and fig9-d.toml: 10 cases of 20 s at dp = 0.01 m (particles and
+  // steps scale as dp^-2 and dp^-1).
+  double figure9_sweep_estimate_s() const { return 10.0 * 20.0 * wall_per_sim_s() * std::pow(dp / 0.01, 3.0); }
 };
 
 BenchResult measure(const CaseConfig& config, int steps, double after_s) {
@@ -103,7 +105,7 @@ void print_text(const BenchResult& r, int threads) {
               r.name.c_str(), r.particles, r.fluid, r.boundary, r.steps, r.sim_s / r.steps, threads);
   std::printf("  %.1f ns per particle-step, %.1f s wall per simulated second, %.0f bytes per particle\n",
               r.ns_per_particle_step(), r.wall_per_sim_s(), r.bytes_per_particle());
-  std::printf("  figure-9 sweep (16 cases x 12 s at dp = 0.01 m): about %.2f h\n", r.figure9_sweep_estimate_s() / 3600);
+  std::printf("  figure-9 sweeps (fig9-B and fig9-d: 10 cases x 20 s at dp = 0.01 m): about %.2f h\n", r.figure9_sweep_estimate_s() / 3600);
   for (std::size_t k = 0; k < r.phase_names.size(); ++k)
     std::printf("  %-18s %8.3f ms/step\n", r.phase_names[k].c_str(), r.phase_ms[k]);
 }

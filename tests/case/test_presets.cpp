@@ -158,3 +158,23 @@ TEST_CASE("Snapshot interval: a whole multiple of the output interval, figure ti
   CHECK(std::count_if(warnings.begin(), warnings.end(),
                       [](const ConfigProblem& w) { return w.key == "picture.figure_times_s"; }) == 1);
 }
+
+TEST_CASE("A run too short for the automatic analysis window is warned about, naming the duration it needs", "[presets]") {
+  // The double caisson, T = 1.2 s: the window opens at 2 T + 2 x 5.35 m / c_g + T = 13.65 s.
+  CaseConfig config = load_preset(preset_directory() + "/double-perforated-caisson.toml");
+  auto duration_warnings = [](const CaseConfig& c) {
+    std::vector<std::string> found;
+    for (const auto& w : config_warnings(c))
+      if (w.key == "time.duration_s") found.push_back(w.message);
+    return found;
+  };
+  CHECK(duration_warnings(config).empty());  // the preset's 18 s hold 3.6 periods of it
+  config.time.duration_s = 12.0;
+  const auto warnings = duration_warnings(config);
+  REQUIRE(warnings.size() == 1);
+  INFO(warnings[0]);
+  CHECK(warnings[0].find("opens at 13.65 s") != std::string::npos);
+  CHECK(warnings[0].find("need at least 18.0 s") != std::string::npos);
+  config.analysis.window_start_s = 8.0;  // an explicit window is the user's choice
+  CHECK(duration_warnings(config).empty());
+}
