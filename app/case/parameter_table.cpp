@@ -78,14 +78,8 @@ Parameter<T> choice(std::string key, std::string label, std::vector<std::pair<st
 template <class T>
 Parameter<T> number_list(std::string key, std::string label, std::string unit, Real lo, Real hi,
                          std::string description, std::function<std::vector<Real>&(T&)> field) {
-  Parameter<T> p;
-  p.key = std::move(key);
-  p.label = std::move(label);
-  p.unit = std::move(unit);
+  Parameter<T> p = number<T>(std::move(key), std::move(label), std::move(unit), lo, hi, std::move(description), {});
   p.type = ParameterType::number_list;
-  p.minimum = lo;
-  p.maximum = hi;
-  p.description = std::move(description);
   p.numbers = std::move(field);
   return p;
 }
