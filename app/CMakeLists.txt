@@ -1,10 +1,20 @@
 # The case library (no VTK): the parameter table, presets, structures, building a case, probes,
-# run directories and their series, reflection reports. The GUI and the headless commands share it.
+# run directories and their series (CSV and HDF5), checkpoints, reflection reports. The GUI and the headless commands share it.
 file(GLOB FLUMELAB_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/*.cpp)
 add_library(flumelab_case STATIC ${FLUMELAB_CASE_SOURCES})
 target_include_directories(flumelab_case PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(flumelab_case PUBLIC flumelab_engine PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(flumelab_case PUBLIC flumelab_engine PkgConfig::FLUMELAB_HDF5 PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(flumelab_case PRIVATE -Wall -Wextra)
+find_package(Threads REQUIRED)
+target_link_libraries(flumelab_case PUBLIC Threads::Threads)
+# The version and source revision run.h5 records (/meta): the revision at configure time.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FLUMELAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FLUMELAB_GIT_REVISION)
+  set(FLUMELAB_GIT_REVISION "unknown")
+endif()
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/case/run_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             FLUMELAB_VERSION="${PROJECT_VERSION}" FLUMELAB_GIT_REVISION="${FLUMELAB_GIT_REVISION}")
 
 # The validation cases (no VTK): hydrostatic tank, dam break and the paper's wave cases, measured
 # from their runs' probe series.

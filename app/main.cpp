@@ -11,12 +11,16 @@ int main(int argc, char** argv) {
 
   flumelab::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "run one case from a preset file");
-  run_cmd->add_option("preset", run.preset, "preset file (TOML)")->required();
-  run_cmd->add_option("--out", run.out, "run directory for the outputs")->required();
-  run_cmd->add_option("--duration", run.duration, "simulated time in seconds (overrides time.duration_s)");
-  run_cmd->add_option("--dp", run.dp, "particle spacing in metres (overrides sph.dp_m)");
+  run_cmd->add_option("preset", run.preset, "preset file (TOML)");
+  auto* run_out = run_cmd->add_option("--out", run.out, "run directory for the outputs (a new or empty folder)");
+  run_cmd->add_option("--resume", run.resume, "continue the run in this directory from its last checkpoint");
+  auto* run_duration =
+      run_cmd->add_option("--duration", run.duration, "simulated time in seconds (overrides time.duration_s)");
+  auto* run_dp = run_cmd->add_option("--dp", run.dp, "particle spacing in metres (overrides sph.dp_m)");
+  auto* run_checkpoint = run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
+                                             "simulated seconds between checkpoints (overrides time.checkpoint_interval_s)");
   run_cmd->add_option("--set", run.overrides, "override a preset key: --set sph.coefh=1.5 (repeatable)");
-  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)");
+  auto* run_threads = run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace an earlier run in RUN_DIR");
   run_cmd->add_flag("--no-vtu", run.no_vtu, "do not write the VTU snapshots (RUN_DIR/vtu/, RUN_DIR/run.pvd)");
@@ -141,7 +145,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (*run_cmd) return flumelab::run_command(run);
+    if (*run_cmd) {
+      run.duration_given = run_duration->count() > 0;
+      run.dp_given = run_dp->count() > 0;
+      run.checkpoint_every_given = run_checkpoint->count() > 0;
+      run.threads_given = run_threads->count() > 0;
+      (void)run_out;
+      return flumelab::run_command(run);
+    }
     if (*bench_cmd) return flumelab::bench_command(bench);
     if (*validate_cmd) return flumelab::validate_command(validate);
     if (*analyze_cmd) return flumelab::analyze_command(analyze);

@@ -261,6 +261,16 @@ void PvdAppender::append(const PvdEntry& entry) {
   closing_offset_ += static_cast<long long>(line.size());
 }
 
+void PvdAppender::reset(const std::vector<PvdEntry>& entries) {
+  write_pvd(path_, entries);
+  closing_offset_ = static_cast<long long>(std::filesystem::file_size(path_) - std::strlen(pvd_tail));
+}
+
+void VtuSeriesWriter::resume(const std::vector<PvdEntry>& entries) {
+  entries_ = entries;
+  collection_.reset(entries_);
+}
+
 std::string VtuSeriesWriter::collection_path() const {
   return (std::filesystem::path(directory_) / (base_name_ + ".pvd")).string();
 }

@@ -38,6 +38,8 @@ class PvdAppender {
  public:
   explicit PvdAppender(std::string path);
   void append(const PvdEntry& entry);
+  // Rewrites the collection with exactly these entries (a resumed series).
+  void reset(const std::vector<PvdEntry>& entries);
   const std::string& path() const { return path_; }
 
  private:
@@ -54,6 +56,9 @@ class VtuSeriesWriter {
 
   const std::vector<PvdEntry>& entries() const { return entries_; }
   std::string collection_path() const;
+  // Continues a series whose first steps are `entries` (their files are kept; the next step's
+  // number follows them).
+  void resume(const std::vector<PvdEntry>& entries);
 
  private:
   std::string directory_;

@@ -85,6 +85,7 @@ struct TimeSection {
   Real duration_s = 1.0;
   Real output_interval_s = 0.02;
   Real snapshot_interval_s = 0.0;     // VTU snapshots and frames; 0 = every output; else a multiple of it
+  Real checkpoint_interval_s = 1.0;   // simulated time between checkpoints; 0 = only at the end (and on a signal)
 };
 
 // Outputs per snapshot: 1 without a snapshot interval, else snapshot_interval_s / output_interval_s

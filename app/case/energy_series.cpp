@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <iomanip>
+#include <stdexcept>
 
 namespace flumelab {
 
@@ -21,18 +22,40 @@ double case_water_area(const FlumeCase& flume) {
   return area;
 }
 
-EnergySeriesWriter::EnergySeriesWriter(const std::string& path, const FlumeCase& flume) : out_(path), flume_(flume) {
-  out_ << "time_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,internal_eq10_J_per_m,"
-          "viscous_dissipation_J_per_m,wall_work_J_per_m,total_J_per_m,water_area_m2,fluid_volume_m2\n";
+namespace {
+
+const std::vector<std::string>& energy_columns() {
+  static const std::vector<std::string> columns = {
+      "kinetic_J_per_m",  "potential_J_per_m", "internal_J_per_m", "internal_eq10_J_per_m", "viscous_dissipation_J_per_m",
+      "wall_work_J_per_m", "total_J_per_m",    "water_area_m2",    "fluid_volume_m2"};
+  return columns;
+}
+
+}  // namespace
+
+EnergySeriesWriter::EnergySeriesWriter(const std::string& path, const FlumeCase& flume, bool append,
+                                       RunFileWriter* run_file)
+    : path_(path), out_(path, append ? std::ios::app : std::ios::trunc), flume_(flume), run_file_(run_file) {
+  if (!append) {
+    out_ << "time_s";
+    for (const auto& c : energy_columns()) out_ << ',' << c;
+    out_ << '\n';
+  }
   out_ << std::setprecision(12);
+  if (!out_) throw std::runtime_error(path_ + ": cannot be written");
+  if (run_file_) run_file_->begin_series("/energy", energy_columns(), {});
 }
 
 void EnergySeriesWriter::on_output(const Simulation& simulation, int) {
   const EnergyBudget e = simulation.energy();
-  out_ << simulation.time() << ',' << e.kinetic << ',' << e.potential << ',' << e.internal << ',' << e.internal_eq10
-       << ',' << e.viscous_dissipation << ',' << e.wall_work << ',' << e.mechanical_total() << ','
-       << case_water_area(flume_) << ',' << fluid_volume(simulation) << '\n';
+  const std::vector<double> row = {e.kinetic,   e.potential,         e.internal, e.internal_eq10, e.viscous_dissipation,
+                                   e.wall_work, e.mechanical_total(), case_water_area(flume_), fluid_volume(simulation)};
+  out_ << simulation.time();
+  for (double v : row) out_ << ',' << v;
+  out_ << '\n';
   out_.flush();
+  if (!out_) throw std::runtime_error(path_ + ": cannot be written (a full disk?)");
+  if (run_file_) run_file_->append("/energy", simulation.time(), row);
 }
 
 void ProgressPrinter::on_progress(const ProgressInfo& p) {

@@ -357,6 +357,10 @@ std::vector<ParameterSpec> make_table() {
                 "time between VTU snapshots and rendered frames; 0 = every output; else a whole multiple of "
                 "time.output_interval_s (probes keep sampling every output)",
                 [](C& c) -> Real& { return c.time.snapshot_interval_s; }),
+      number<C>("time.checkpoint_interval_s", "Checkpoint interval", "s", 0.0, 1000.0,
+                "simulated time between checkpoints (RUN_DIR/checkpoint.h5, the whole state `run --resume` "
+                "continues from); 0 = only at the end of the run and when it is interrupted",
+                [](C& c) -> Real& { return c.time.checkpoint_interval_s; }),
   };
 }
 

@@ -8,15 +8,20 @@
 
 namespace flumelab {
 
-CsvProbeSink::CsvProbeSink(std::string directory) : directory_(std::move(directory)) {
+CsvProbeSink::CsvProbeSink(std::string directory, bool append) : directory_(std::move(directory)), append_(append) {
   std::filesystem::create_directories(directory_);
 }
 
 void CsvProbeSink::begin_table(const std::string& kind, const std::vector<ProbeColumn>& columns) {
-  auto file = std::make_unique<std::ofstream>(directory_ + "/" + kind + ".csv");
-  *file << "time_s";
-  for (const auto& c : columns) *file << "," << c.name;
-  *file << "\n" << std::setprecision(9);
+  const std::string path = directory_ + "/" + kind + ".csv";
+  auto file = std::make_unique<std::ofstream>(path, append_ ? std::ios::app : std::ios::trunc);
+  if (!append_) {
+    *file << "time_s";
+    for (const auto& c : columns) *file << "," << c.name;
+    *file << "\n";
+  }
+  *file << std::setprecision(9);
+  if (!*file) throw std::runtime_error(path + ": cannot be written");
   files_.emplace_back(kind, std::move(file));
 }
 
@@ -27,6 +32,7 @@ void CsvProbeSink::write_row(const std::string& kind, double time, const std::ve
     for (double v : values) *file << "," << v;
     *file << "\n";
     file->flush();
+    if (!*file) throw std::runtime_error(directory_ + "/" + name + ".csv: cannot be written (a full disk?)");
   }
 }
 

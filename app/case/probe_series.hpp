@@ -21,15 +21,32 @@ class ProbeSeriesSink {
 };
 
 // probes/<kind>.csv with a header row "time_s,G1_eta_m,..." (names carry the units).
+// `append`: a resumed run adds rows to the files as they are (no header).
 class CsvProbeSink : public ProbeSeriesSink {
  public:
-  explicit CsvProbeSink(std::string directory);
+  explicit CsvProbeSink(std::string directory, bool append = false);
   void begin_table(const std::string& kind, const std::vector<ProbeColumn>& columns) override;
   void write_row(const std::string& kind, double time, const std::vector<double>& values) override;
 
  private:
   std::string directory_;
+  bool append_ = false;
   std::vector<std::pair<std::string, std::unique_ptr<std::ofstream>>> files_;
+};
+
+// Every row to several sinks (the CSV files and run.h5).
+class TeeProbeSink : public ProbeSeriesSink {
+ public:
+  explicit TeeProbeSink(std::vector<ProbeSeriesSink*> sinks) : sinks_(std::move(sinks)) {}
+  void begin_table(const std::string& kind, const std::vector<ProbeColumn>& columns) override {
+    for (auto* s : sinks_) s->begin_table(kind, columns);
+  }
+  void write_row(const std::string& kind, double time, const std::vector<double>& values) override {
+    for (auto* s : sinks_) s->write_row(kind, time, values);
+  }
+
+ private:
+  std::vector<ProbeSeriesSink*> sinks_;
 };
 
 // Samples every probe table of the case at each output, and the paddle's record.

@@ -10,10 +10,16 @@ namespace flumelab {
 struct RunOptions {
   std::string preset;
   std::string out;
+  std::string resume;       // --resume RUN_DIR: continue that run from its checkpoint
   std::vector<std::string> overrides;   // --set KEY=VALUE, through the parameter table
-  double duration = -1.0;   // < 0: the preset's
-  double dp = -1.0;         // < 0: the preset's
-  int threads = 0;          // 0: OpenMP default
+  double duration = -1.0;   // with duration_given: time.duration_s (range-checked like the preset's)
+  bool duration_given = false;
+  double dp = -1.0;         // with dp_given: sph.dp_m
+  bool dp_given = false;
+  double checkpoint_every = 0.0;  // with checkpoint_every_given: time.checkpoint_interval_s
+  bool checkpoint_every_given = false;
+  int threads = 0;          // 0: OpenMP default (a given --threads must be >= 1)
+  bool threads_given = false;
   bool quiet = false;
   bool overwrite = false;
   bool no_vtu = false;      // VTU snapshots (vtu/, run.pvd) are written unless set

@@ -200,6 +200,18 @@ void VtuOutput::on_output(const Simulation& simulation, int output_index) {
   milliseconds_ += elapsed_ms(start);
 }
 
+void VtuOutput::resume(std::size_t snapshots) {
+  const fs::path run(run_directory_);
+  std::vector<PvdEntry> kept;
+  if (fs::is_regular_file(run / "vtu" / "particles.pvd")) kept = read_pvd((run / "vtu" / "particles.pvd").string());
+  if (kept.size() > snapshots) kept.resize(snapshots);
+  series_.resume(kept);
+  std::vector<PvdEntry> run_entries;
+  for (const PvdEntry& e : kept) run_entries.push_back({e.time, "vtu/" + e.file});
+  run_collection_.reset(run_entries);
+  boundary_written_ = fs::is_regular_file(run / "vtu" / "boundary.vtu");
+}
+
 std::vector<RunSnapshot> run_snapshots(const std::string& run_directory) {
   const fs::path run(run_directory);
   std::vector<RunSnapshot> snapshots;
@@ -257,12 +269,14 @@ void FrameOutput::on_finish(const Simulation&) { finish(); }
 
 // ---- the visual outputs of a run ----------------------------------------------------------------
 
-void VisualOutputs::attach(const FlumeCase& flume, const RunDirectory& directory, Runner& runner) {
+void VisualOutputs::attach(const FlumeCase& flume, const RunDirectory& directory, Runner& runner,
+                           const ResumePoint* resume) {
   const CaseConfig& config = flume.config();
   const std::string title = case_title(config);
   const double still_water = still_water_line(config);
   if (options_.vtu) {
     vtu_ = std::make_unique<VtuOutput>(directory.path(), title, still_water, snapshot_stride(config.time));
+    if (resume) vtu_->resume(static_cast<std::size_t>(resume->last_snapshot) + 1);
     runner.add_observer(*vtu_);
   }
   if (options_.frames) {

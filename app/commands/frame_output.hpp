@@ -57,6 +57,8 @@ class VtuOutput : public RunObserver {
  public:
   VtuOutput(const std::string& run_directory, std::string title, double still_water_level, int stride = 1);
   void on_output(const Simulation& simulation, int output_index) override;
+  // A resumed run: keeps the collections' first `snapshots` entries (and boundary.vtu of t = 0).
+  void resume(std::size_t snapshots);
 
   std::size_t steps() const { return series_.entries().size(); }
   double milliseconds() const { return milliseconds_; }  // total time spent writing
@@ -137,7 +139,8 @@ struct VisualOutputOptions {
 class VisualOutputs : public RunOutputs {
  public:
   explicit VisualOutputs(VisualOutputOptions options) : options_(std::move(options)) {}
-  void attach(const FlumeCase& flume, const RunDirectory& directory, Runner& runner) override;
+  void attach(const FlumeCase& flume, const RunDirectory& directory, Runner& runner,
+              const ResumePoint* resume) override;
   void write_summary(std::ostream& json) const override;
   const VtuOutput* vtu() const { return vtu_.get(); }
   const FrameOutput* frames() const { return frames_.get(); }

@@ -167,3 +167,25 @@ void NeighbourSearch::build_lists(const ParticleFields& particles) {
 }
 
 }  // namespace flumelab
+
+namespace flumelab {
+
+void NeighbourSearch::save_state(StateWriter& archive, const std::string& prefix) const {
+  archive.write_array(prefix + "cell_start", cell_start_);
+  archive.write_array(prefix + "particle_cell", particle_cell_);
+  archive.write_array(prefix + "position_at_rebuild", position_at_rebuild_);
+  archive.write_array(prefix + "list_offset", list_offset_);
+  archive.write_array(prefix + "list", list_);
+  archive.write_value(prefix + "rebuilds", static_cast<std::int64_t>(rebuilds_));
+}
+
+void NeighbourSearch::load_state(const StateReader& archive, const std::string& prefix, std::size_t particles) {
+  archive.read_array(prefix + "cell_start", cell_start_, static_cast<std::size_t>(cells_x_) * cells_z_ + 1);
+  archive.read_array(prefix + "particle_cell", particle_cell_, particles);
+  archive.read_array(prefix + "position_at_rebuild", position_at_rebuild_, particles);
+  archive.read_array(prefix + "list_offset", list_offset_, particles + 1);
+  archive.read_array(prefix + "list", list_, static_cast<std::size_t>(list_offset_.back()));
+  rebuilds_ = static_cast<std::size_t>(archive.read_value<std::int64_t>(prefix + "rebuilds"));
+}
+
+}  // namespace flumelab

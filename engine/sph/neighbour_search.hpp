@@ -6,6 +6,7 @@
 // two columns of the particle's own and a list entry fits 16 bits as an offset j - i.
 #pragma once
 #include "engine/sph/particle_fields.hpp"
+#include "engine/sph/state_archive.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -61,6 +62,11 @@ class NeighbourSearch {
   // Bytes held by the cells, the reordering scratch and the Verlet lists.
   std::size_t memory_bytes() const;
   bool contains(const Vec& r) const;
+
+  // The ordering's memory (cells, positions at the last rebuild, Verlet lists) under `prefix`, so a
+  // restored search rebuilds and reorders at the same steps as the run that wrote it.
+  void save_state(StateWriter& archive, const std::string& prefix) const;
+  void load_state(const StateReader& archive, const std::string& prefix, std::size_t particles);
 
  private:
   void build_lists(const ParticleFields& particles);

@@ -2,6 +2,7 @@
 #include "engine/sph/runner.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace flumelab {
 
@@ -15,11 +16,11 @@ RunSummary Runner::run() {
   auto last_report = start;
   const long long first_step = simulation_.step_count();
   const Real first_time = simulation_.time();
-  // Outputs fall on whole multiples of the interval (also after a resume).
-  int index = static_cast<int>(std::llround(first_time / output_interval_));
-  if (index == 0)
-    for (auto* o : observers_) o->on_output(simulation_, 0);
+  // Outputs fall on whole multiples of the interval (also after a resume, from any step).
   const Real tolerance = 1e-9 * output_interval_;
+  int index = static_cast<int>(std::floor((first_time + tolerance) / output_interval_));
+  if (first_time <= tolerance && simulation_.step_count() == 0)
+    for (auto* o : observers_) o->on_output(simulation_, 0);
   RunSummary summary;
   auto progress = [&](bool force) {
     const auto now = clock::now();
@@ -48,8 +49,20 @@ RunSummary Runner::run() {
       ++summary.outputs;
     }
     progress(false);
+    if (stop_ && stop_->load() && simulation_.time() < duration_ - tolerance) {
+      summary.interrupted = true;
+      break;
+    }
   }
   progress(true);
+  summary.last_output = index;
+  if (summary.interrupted) {
+    for (auto* o : observers_) o->on_interrupt(simulation_, index);
+    summary.steps = simulation_.step_count() - first_step;
+    summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    summary.simulated_seconds = simulation_.time() - first_time;
+    return summary;
+  }
   for (auto* o : observers_) o->on_finish(simulation_);
   summary.steps = simulation_.step_count() - first_step;
   summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

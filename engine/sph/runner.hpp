@@ -3,6 +3,7 @@
 #pragma once
 #include "engine/sph/simulation.hpp"
 
+#include <atomic>
 #include <vector>
 
 namespace flumelab {
@@ -24,6 +25,9 @@ class RunObserver {
   virtual void on_output(const Simulation& /*simulation*/, int /*output_index*/) {}
   virtual void on_progress(const ProgressInfo& /*progress*/) {}
   virtual void on_finish(const Simulation& /*simulation*/) {}
+  // The run stopped between two steps because a stop was requested (a signal); `last_output` is the
+  // index of the last output the observers saw.
+  virtual void on_interrupt(const Simulation& /*simulation*/, int /*last_output*/) {}
 };
 
 struct RunSummary {
@@ -31,13 +35,19 @@ struct RunSummary {
   int outputs = 0;
   double wall_seconds = 0.0;
   Real simulated_seconds = 0.0;
+  bool interrupted = false;   // stopped on request before the duration
+  int last_output = 0;        // index of the last output
 };
 
 class Runner {
  public:
   Runner(Simulation& simulation, Real duration, Real output_interval, double progress_interval_seconds = 1.0);
   void add_observer(RunObserver& observer) { observers_.push_back(&observer); }
-  // Runs to the duration. Throws SimulationFailure when a guard trips (after telling observers).
+  // Checked after every step: when it becomes true the run stops there (on_interrupt).
+  void set_stop_request(const std::atomic<bool>* stop) { stop_ = stop; }
+  // Runs to the duration, from the simulation's time (a restored one continues after the last
+  // output at or before it; output 0 is only made at t = 0). Throws SimulationFailure when a guard
+  // trips (after telling observers).
   RunSummary run();
 
  private:
@@ -46,6 +56,7 @@ class Runner {
   Real output_interval_;
   double progress_interval_;
   std::vector<RunObserver*> observers_;
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 }  // namespace flumelab

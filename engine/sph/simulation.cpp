@@ -629,3 +629,61 @@ EnergyExchange Simulation::energy_exchange() const {
 }
 
 }  // namespace flumelab
+
+namespace flumelab {
+
+// Everything a step reads that an earlier step wrote. The per-evaluation arrays (wall states,
+// volumes, p / rho^2, CSPM scratch) are recomputed before they are read, so they are not kept.
+void Simulation::save_state(StateWriter& archive) const {
+  particles_.for_each_field([&](const FieldDescriptor& d, const auto& array) {
+    archive.write_array("particles/" + d.name, array);
+  });
+  archive.write_value("time", time_);
+  archive.write_value("steps", static_cast<std::int64_t>(steps_));
+  archive.write_value("last_dt", last_dt_);
+  archive.write_value("last_dt_limit", static_cast<std::int32_t>(last_limit_));
+  archive.write_value("energy/internal_eq10", internal_eq10_);
+  archive.write_value("energy/viscous_dissipation", viscous_dissipation_);
+  archive.write_value("energy/wall_work", wall_work_);
+  archive.write_value("max_acceleration", max_acceleration_);
+  archive.write_value("last_speed", last_speed_);
+  archive.write_array("last_shift", std::vector<double>{static_cast<double>(last_shift_.interior),
+                                                        static_cast<double>(last_shift_.near_surface),
+                                                        static_cast<double>(last_shift_.surface), last_shift_.largest});
+  archive.write_array("face_returns", std::vector<std::int64_t>(face_returns_.begin(), face_returns_.end()));
+  search_.save_state(archive, "neighbour_search/");
+  for (std::size_t b = 0; b < motions_.size(); ++b)
+    if (motions_[b]) motions_[b]->save_state(archive, "body_motion/" + std::to_string(b) + "/");
+}
+
+void Simulation::load_state(const StateReader& archive) {
+  const std::size_t n = particles_.size();
+  particles_.for_each_field([&](const FieldDescriptor& d, auto& array) {
+    archive.read_array("particles/" + d.name, array, n);
+  });
+  if (particles_.count(ParticleKind::fluid) != fluid_count_)
+    throw StateMismatch("particles/kind: the checkpoint holds " + std::to_string(particles_.count(ParticleKind::fluid)) +
+                        " fluid particles, the case " + std::to_string(fluid_count_));
+  time_ = archive.read_value<double>("time");
+  steps_ = archive.read_value<std::int64_t>("steps");
+  last_dt_ = archive.read_value<double>("last_dt");
+  last_limit_ = static_cast<TimeStepLimit>(archive.read_value<std::int32_t>("last_dt_limit"));
+  internal_eq10_ = archive.read_value<double>("energy/internal_eq10");
+  viscous_dissipation_ = archive.read_value<double>("energy/viscous_dissipation");
+  wall_work_ = archive.read_value<double>("energy/wall_work");
+  max_acceleration_ = archive.read_value<double>("max_acceleration");
+  last_speed_ = archive.read_value<double>("last_speed");
+  std::vector<double> shift;
+  archive.read_array("last_shift", shift, 4);
+  last_shift_ = {static_cast<std::size_t>(shift[0]), static_cast<std::size_t>(shift[1]),
+                 static_cast<std::size_t>(shift[2]), shift[3]};
+  std::vector<std::int64_t> returns;
+  archive.read_array("face_returns", returns, faces_.size());
+  face_returns_.assign(returns.begin(), returns.end());
+  search_.load_state(archive, "neighbour_search/", n);
+  for (std::size_t b = 0; b < motions_.size(); ++b)
+    if (motions_[b]) motions_[b]->load_state(archive, "body_motion/" + std::to_string(b) + "/");
+  // The bodies' positions are the archive's: the next step moves them before anything reads them.
+}
+
+}  // namespace flumelab

@@ -9,6 +9,7 @@
 #include "engine/sph/phase_timers.hpp"
 #include "engine/sph/solid_face.hpp"
 #include "engine/sph/solver_settings.hpp"
+#include "engine/sph/state_archive.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -92,6 +93,13 @@ class Simulation {
   // Everything the simulation holds in memory (particle fields, per-evaluation arrays,
   // neighbour search with its Verlet lists), in bytes.
   std::size_t memory_bytes() const;
+
+  // The whole state between two steps (particle fields, time, step count, energy sums, face
+  // returns, the neighbour search's ordering, the body motions' memory). A simulation built from
+  // the same case that loads it continues to exactly the bits the writer would have reached.
+  // load_state throws StateMismatch when the archive belongs to another case.
+  void save_state(StateWriter& archive) const;
+  void load_state(const StateReader& archive);
 
  private:
   struct Implementation;

@@ -218,3 +218,71 @@ double PistonWavemaker::largest_excursion() const {
 }
 
 }  // namespace flumelab
+
+namespace flumelab {
+
+void RunningMean::save_state(StateWriter& archive, const std::string& name) const {
+  std::vector<double> flat;
+  flat.reserve(3 * samples_.size());
+  for (const Sample& s : samples_) flat.insert(flat.end(), {s.time, s.value, s.integral});
+  archive.write_array(name, flat);
+}
+
+void RunningMean::load_state(const StateReader& archive, const std::string& name) {
+  std::vector<double> flat;
+  archive.read_array(name, flat);
+  if (flat.size() % 3 != 0) throw StateMismatch(name + ": not a list of (time, value, integral) samples");
+  samples_.clear();
+  for (std::size_t k = 0; k < flat.size(); k += 3) samples_.push_back({flat[k], flat[k + 1], flat[k + 2]});
+}
+
+void DelayLine::save_state(StateWriter& archive, const std::string& name) const {
+  std::vector<double> flat;
+  flat.reserve(2 * samples_.size());
+  for (const auto& [time, value] : samples_) flat.insert(flat.end(), {time, value});
+  archive.write_array(name, flat);
+}
+
+void DelayLine::load_state(const StateReader& archive, const std::string& name) {
+  std::vector<double> flat;
+  archive.read_array(name, flat);
+  if (flat.size() % 2 != 0) throw StateMismatch(name + ": not a list of (time, value) samples");
+  samples_.clear();
+  for (std::size_t k = 0; k < flat.size(); k += 2) samples_.emplace_back(flat[k], flat[k + 1]);
+}
+
+void PistonWavemaker::save_state(StateWriter& archive, const std::string& prefix) const {
+  archive.write_array(prefix + "correction",
+                      std::vector<double>{correction_velocity_, correction_displacement_, correction_drift_,
+                                          correction_time_, last_reading_, last_near_field_, last_reflected_,
+                                          last_reflected_absorbed_});
+  readings_.save_state(archive, prefix + "readings");
+  absorption_velocities_.save_state(archive, prefix + "absorption_velocities");
+  reflected_mean_.save_state(archive, prefix + "reflected_mean");
+  reflected_mean_twice_.save_state(archive, prefix + "reflected_mean_twice");
+  reflected_cosine_.save_state(archive, prefix + "reflected_cosine");
+  reflected_sine_.save_state(archive, prefix + "reflected_sine");
+  correction_mean_.save_state(archive, prefix + "correction_mean");
+}
+
+void PistonWavemaker::load_state(const StateReader& archive, const std::string& prefix) {
+  std::vector<double> c;
+  archive.read_array(prefix + "correction", c, 8);
+  correction_velocity_ = c[0];
+  correction_displacement_ = c[1];
+  correction_drift_ = c[2];
+  correction_time_ = c[3];
+  last_reading_ = c[4];
+  last_near_field_ = c[5];
+  last_reflected_ = c[6];
+  last_reflected_absorbed_ = c[7];
+  readings_.load_state(archive, prefix + "readings");
+  absorption_velocities_.load_state(archive, prefix + "absorption_velocities");
+  reflected_mean_.load_state(archive, prefix + "reflected_mean");
+  reflected_mean_twice_.load_state(archive, prefix + "reflected_mean_twice");
+  reflected_cosine_.load_state(archive, prefix + "reflected_cosine");
+  reflected_sine_.load_state(archive, prefix + "reflected_sine");
+  correction_mean_.load_state(archive, prefix + "correction_mean");
+}
+
+}  // namespace flumelab

@@ -41,6 +41,8 @@ struct PistonSettings {
 class RunningMean {
  public:
   double add(double time, double value, double window);
+  void save_state(StateWriter& archive, const std::string& name) const;
+  void load_state(const StateReader& archive, const std::string& name);
 
  private:
   struct Sample {
@@ -60,6 +62,8 @@ class DelayLine {
   double at(double time) const;
   // Whether a sample at or before `time` is held (false until the signal reaches that far back).
   bool holds(double time) const { return !samples_.empty() && samples_.front().first <= time; }
+  void save_state(StateWriter& archive, const std::string& name) const;
+  void load_state(const StateReader& archive, const std::string& name);
 
  private:
   double length_;
@@ -82,6 +86,9 @@ class PistonWavemaker : public BodyMotion {
   // The same update with the gauge's reading given by `measure(paddle_x)` (a flume model instead
   // of a simulation; tests).
   void advance(Real time, const std::function<double(double)>& measure);
+  // The absorber's memory: correction state, delay lines and running means.
+  void save_state(StateWriter& archive, const std::string& prefix) const override;
+  void load_state(const StateReader& archive, const std::string& prefix) override;
 
   // The target (incident) elevation at the paddle: ramp(t) (H/2) cos wt.
   double target_elevation(double time) const;
