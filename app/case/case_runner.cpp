@@ -145,6 +145,15 @@ void write_summary_json(const RunDirectory& directory, const CaseConfig& config,
   if (!out) throw std::runtime_error(path + ": cannot be written (a full disk?)");
 }
 
+// The failure goes into status.json where the disk still takes it; the failure itself is what the
+// caller reports.
+void write_failure_status(const RunDirectory& directory, const std::string& message) {
+  try {
+    directory.write_status("failed", message);
+  } catch (const std::exception&) {
+  }
+}
+
 CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& directory, const CaseRunOptions& options,
                                const ResumePoint* resume) {
   directory.write_preset(config);
@@ -196,7 +205,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
   try {
     if (options.outputs) options.outputs->attach(flume, directory, runner, resume);
   } catch (const std::exception& e) {  // no OSMesa context, unwritable directory
-    directory.write_status("failed", e.what());
+    write_failure_status(directory, e.what());
     throw;
   }
   runner.add_observer(run_file_output);
@@ -211,7 +220,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
       run_file.flush(true);  // the probe rows up to the failure, for a look at what went wrong
     } catch (const std::exception&) {
     }
-    directory.write_status("failed", e.what());
+    write_failure_status(directory, e.what());
     throw;
   }
   result.particles = simulation.particles().size();

@@ -55,6 +55,14 @@ void throw_hdf5_error(const std::string& path, const std::string& object, const 
   std::string innermost;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, keep_innermost, &innermost);
   H5Eclear2(H5E_DEFAULT);
+  // A failed system call comes as "file write failed: time = ..., errno = 28, error message = 'No
+  // space left on device', buf = ...": keep the system's message.
+  const std::string marker = "error message = '";
+  if (const std::size_t at = innermost.find(marker); at != std::string::npos) {
+    const std::size_t begin = at + marker.size(), end = innermost.find('\'', begin);
+    innermost = innermost.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  }
+  std::replace(innermost.begin(), innermost.end(), '\n', ' ');
   std::string message = path;
   if (!object.empty()) message += ": " + object;
   message += ": " + what;

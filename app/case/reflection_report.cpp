@@ -1,4 +1,5 @@
 // Reflection analysis of a finished run from its probe series (Goda & Suzuki 1976, Mansard & Funke 1980).
+#include "app/case/run_file.hpp"
 #include "app/case/reflection_report.hpp"
 
 #include "app/case/flume_case.hpp"
@@ -30,11 +31,11 @@ namespace {
 // The paddle's own estimate of the returning wave (wavemaker.csv: the first harmonic of the part of
 // the reflected-wave estimate it absorbs) as a height in each window; NaN where the file, the
 // column or a finite estimate over the whole window is missing.
-std::vector<double> paddle_reflected_heights(const std::string& paddle_file, const std::vector<ReflectionResult>& windows,
+std::vector<double> paddle_reflected_heights(const std::string& run_directory, const std::vector<ReflectionResult>& windows,
                                              double period) {
   std::vector<double> heights(windows.size(), std::nan(""));
-  if (!std::filesystem::exists(paddle_file)) return heights;
-  const ProbeSeries paddle = read_probe_csv(paddle_file);
+  if (!has_run_probes(run_directory, "wavemaker")) return heights;
+  const ProbeSeries paddle = read_run_probes(run_directory, "wavemaker");
   const std::vector<double>* absorbed = paddle.column("reflected_absorbed_m");
   const std::vector<double>& time = paddle.columns.at(0);
   if (!absorbed || time.size() < 3 || absorbed->size() != time.size()) return heights;
@@ -58,7 +59,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
                                     int periods_per_window) {
   if (config.wavemaker.type != WavemakerType::piston)
     throw std::runtime_error("the run has no wavemaker: reflection analysis needs wavemaker.period_s");
-  const ProbeSeries series = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries series = read_run_probes(run_directory, "wave_gauges");
   const FlumeLayout layout = flume_layout(config);
   ReflectionReport report;
   std::vector<GaugeRecord> records;
@@ -124,7 +125,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
   report.design_model =
       case_design_model(config, report.has_two_gauge ? report.two_gauge.incident_height : std::nan(""), heights);
   if (!on_faces.empty() && report.has_two_gauge) {
-    const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
+    const ProbeSeries pressure = read_run_probes(run_directory, "pressure");
     for (std::size_t k = 0; k < on_faces.size(); ++k) {
       const std::vector<double>* values = pressure.column(on_faces[k]->name + "_p_Pa");
       if (!values) continue;
@@ -151,7 +152,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     whole.window_start = whole.window_end = time.front();  // the whole record
     report.windows = goda_suzuki_in_windows(records[0], records[1], whole, periods_per_window);
     if (config.wavemaker.absorption)
-      report.absorber_reflected_height = paddle_reflected_heights(run_directory + "/probes/wavemaker.csv",
+      report.absorber_reflected_height = paddle_reflected_heights(run_directory,
                                                                   report.windows, settings.period);
     else
       report.absorber_reflected_height.assign(report.windows.size(), std::nan(""));

@@ -348,15 +348,32 @@ RunReader::RunReader(std::string run_directory) : run_directory_(std::move(run_d
 
 std::string RunReader::path() const { return (fs::path(run_directory_) / "run.h5").string(); }
 
+namespace {
+
+std::string table_path(const std::string& kind) { return kind == "energy" ? "/energy" : "/probes/" + kind; }
+fs::path csv_path(const std::string& run_directory, const std::string& kind) {
+  return kind == "energy" ? fs::path(run_directory) / "energy.csv" : fs::path(run_directory) / "probes" / (kind + ".csv");
+}
+
+}  // namespace
+
 bool RunReader::has_probe_table(const std::string& kind) const {
-  if (has_h5_) return Hdf5File::open(path()).exists("/probes/" + kind + "/values");
-  return fs::is_regular_file(fs::path(run_directory_) / "probes" / (kind + ".csv"));
+  if (has_h5_) return Hdf5File::open(path()).exists(table_path(kind) + "/values");
+  return fs::is_regular_file(csv_path(run_directory_, kind));
+}
+
+ProbeSeries read_run_probes(const std::string& run_directory, const std::string& kind) {
+  return RunReader(run_directory).probe_series(kind);
+}
+
+bool has_run_probes(const std::string& run_directory, const std::string& kind) {
+  return RunReader(run_directory).has_probe_table(kind);
 }
 
 ProbeSeries RunReader::probe_series(const std::string& kind) const {
-  if (!has_h5_) return read_probe_csv((fs::path(run_directory_) / "probes" / (kind + ".csv")).string());
+  if (!has_h5_) return read_probe_csv(csv_path(run_directory_, kind).string());
   const Hdf5File file = Hdf5File::open(path());
-  const std::string table = kind == "energy" ? "/energy" : "/probes/" + kind;
+  const std::string table = table_path(kind);
   if (!file.exists(table + "/values"))
     throw std::runtime_error(path() + ": " + table + ": no such probe table in this run");
   ProbeSeries series;

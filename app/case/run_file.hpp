@@ -117,6 +117,11 @@ class RunReader {
   bool has_h5_ = false;
 };
 
+// The one way the commands read a run's series: RunReader's probe table of `kind` ("wave_gauges",
+// "pressure", "velocity", "wavemaker", "energy"), from run.h5 where it is, else the CSV file.
+ProbeSeries read_run_probes(const std::string& run_directory, const std::string& kind);
+bool has_run_probes(const std::string& run_directory, const std::string& kind);
+
 // RUN_DIR/probes/<kind>.csv for every probe table of run.h5 (and energy.csv). Returns the files.
 std::vector<std::string> export_probe_csv(const std::string& run_directory);
 

@@ -1,4 +1,5 @@
 // The results of a sweep's cases from their run directories.
+#include "app/case/run_file.hpp"
 #include "app/case/sweep_results.hpp"
 
 #include "app/case/design_model.hpp"
@@ -95,7 +96,7 @@ SweepRow sweep_row(const std::string& case_name, const CaseConfig& config, const
   if (report.design_model.applies) row.Kr_model = report.design_model.result.reflection;
   if (built) {
     if (const ProbeSpec* probe = still_water_level_probe(config, layout)) {
-      const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
+      const ProbeSeries pressure = read_run_probes(run_directory, "pressure");
       const std::vector<double>* values = pressure.column(probe->name + "_p_Pa");
       if (values && report.has_two_gauge) {
         std::vector<double> wave_pressure = *values;

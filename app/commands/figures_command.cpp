@@ -2,6 +2,7 @@
 // the velocity-line charts of its figures 11-12 at the run's figure times, with their data as CSV.
 #include "app/commands/commands.hpp"
 #include "app/commands/frame_output.hpp"
+#include "app/case/run_file.hpp"
 #include "app/case/parameters.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/case/probe_series.hpp"
@@ -235,8 +236,8 @@ int figures_command(const FiguresOptions& options) {
     std::vector<const ProbeSpec*> lines;
     for (const ProbeSpec& p : config.probes)
       if (p.kind == ProbeKind::velocity_line) lines.push_back(&p);
-    if (!lines.empty() && fs::is_regular_file(velocity_csv)) {
-      const ProbeSeries series = read_probe_csv(velocity_csv.string());
+    if (!lines.empty() && has_run_probes(run.string(), "velocity")) {
+      const ProbeSeries series = read_run_probes(run.string(), "velocity");
       std::vector<long> rows;
       for (double t : times) {
         const long row = row_at(series, t);
@@ -261,9 +262,8 @@ int figures_command(const FiguresOptions& options) {
 
     // Where the water stands in the structure at each time, to place the pictures in the wave's
     // cycle (the paper: t = 6.54 s run-up at its highest, chamber below still water; 6.96 s falling).
-    const fs::path gauges_csv = run / "probes" / "wave_gauges.csv";
-    if (!options.quiet && fs::is_regular_file(gauges_csv)) {
-      const ProbeSeries gauges = read_probe_csv(gauges_csv.string());
+    if (!options.quiet && has_run_probes(run.string(), "wave_gauges")) {
+      const ProbeSeries gauges = read_run_probes(run.string(), "wave_gauges");
       for (double t : times) {
         const long row = row_at(gauges, t);
         if (row < 0) continue;

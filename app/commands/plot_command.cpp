@@ -2,6 +2,7 @@
 // probes: pressure in kPa) and the linear standing-wave theory where the run's preset has a piston
 // wavemaker and a solid caisson; pressure charts also get the fully nonlinear maximum.
 #include "app/commands/commands.hpp"
+#include "app/case/run_file.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/case/probe_series.hpp"
 #include "app/case/reflection_report.hpp"
@@ -128,11 +129,12 @@ int plot_command(const PlotOptions& options) {
     std::cerr << "flumelab plot: bad input: " << options.run_directory << " is not a run directory\n";
     return 2;
   }
-  const fs::path gauges_path = run_directory / "probes" / "wave_gauges.csv";
-  const fs::path pressure_path = run_directory / "probes" / "pressure.csv";
-  if (!fs::is_regular_file(gauges_path) && !fs::is_regular_file(pressure_path)) {
-    std::cerr << "flumelab plot: bad input: no probe series in " << (run_directory / "probes").string()
-              << " (wave_gauges.csv, pressure.csv): the preset declares no wave gauge or pressure probe\n";
+  const std::string run_text = run_directory.string();
+  const bool has_gauges = has_run_probes(run_text, "wave_gauges"), has_pressure = has_run_probes(run_text, "pressure");
+  if (!has_gauges && !has_pressure) {
+    std::cerr << "flumelab plot: bad input: no wave-gauge or pressure series in " << run_text
+              << " (run.h5 /probes, or probes/wave_gauges.csv, pressure.csv): the preset declares no wave gauge or "
+                 "pressure probe\n";
     return 2;
   }
   std::optional<CaseConfig> config;
@@ -153,8 +155,8 @@ int plot_command(const PlotOptions& options) {
   int written = 0;
   try {
     fs::create_directories(plots);
-    if (fs::is_regular_file(gauges_path)) {
-      const ProbeSeries gauges = read_probe_csv(gauges_path.string());
+    if (has_gauges) {
+      const ProbeSeries gauges = read_run_probes(run_text, "wave_gauges");
       const std::vector<double>& time = gauges.columns.at(0);
       // A wave-gauge line: one chart of its envelope (the highest and lowest surface at each gauge
       // over the last five periods, or the analysis window) against x, instead of a chart per gauge.
@@ -236,8 +238,8 @@ int plot_command(const PlotOptions& options) {
         ++written;
       }
     }
-    if (fs::is_regular_file(pressure_path)) {
-      const ProbeSeries pressure = read_probe_csv(pressure_path.string());
+    if (has_pressure) {
+      const ProbeSeries pressure = read_run_probes(run_text, "pressure");
       const std::vector<double>& time = pressure.columns.at(0);
       auto probe_name = [](const std::string& column) {
         return ends_with(column, "_p_Pa") ? column.substr(0, column.size() - 5) : column;

@@ -40,14 +40,25 @@ void on_signal(int) { interrupted = 1; }
 
 std::string case_directory(const std::string& out, const SweepCase& c) { return out + "/cases/" + c.name; }
 
-// What the case's run directory holds: "finished" (with the same preset), "absent" (nothing yet, or
-// a run that did not finish: it is run again), or "foreign" (a finished or started run of another
-// preset: the user's data, not ours to replace).
+// What the case's run directory holds: "finished" (with the same preset), "resumable" (killed or
+// interrupted after a checkpoint: it continues from there), "absent" (nothing yet, or a run that
+// failed or stopped before its first checkpoint: it is run again), or "foreign" (a finished or
+// started run of another preset: the user's data, not ours to replace).
 std::string case_state(const std::string& out, const SweepCase& c) {
   const std::string directory = case_directory(out, c);
   if (!fs::exists(directory + "/preset.toml")) return "absent";
-  if (read_run_file(directory, "preset.toml") != write_preset(c.config)) return "foreign";
-  return run_finished(directory) ? "finished" : "absent";
+  // Compared as configs, so a run written before a key was added to the table still counts.
+  try {
+    if (write_preset(parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml")) !=
+        write_preset(c.config))
+      return "foreign";
+  } catch (const PresetError&) {
+    return "foreign";
+  }
+  if (run_finished(directory)) return "finished";
+  const std::string status = read_run_file(directory, "status.json");
+  const bool stopped = status.find("\"running\"") != std::string::npos || status.find("\"interrupted\"") != std::string::npos;
+  return stopped && fs::is_regular_file(directory + "/checkpoint.h5") ? "resumable" : "absent";
 }
 
 // The identity of a sweep directory: the sweep file, its base and the case list.
@@ -162,7 +173,11 @@ pid_t start_case(const std::string& out, const SweepCase& c, int threads, bool v
   }
   std::vector<std::string> arguments = {"flumelab", "run", preset, "--out", case_directory(out, c), "--quiet",
                                         "--threads", std::to_string(threads)};
-  if (fs::exists(case_directory(out, c))) arguments.push_back("--overwrite");  // a run that did not finish
+  const bool resuming = case_state(out, c) == "resumable";
+  if (resuming)  // killed or interrupted after a checkpoint: continue it
+    arguments = {"flumelab", "run", "--resume", case_directory(out, c), "--quiet", "--threads", std::to_string(threads)};
+  else if (fs::exists(case_directory(out, c)))
+    arguments.push_back("--overwrite");  // a run that did not finish
   if (!vtu) arguments.push_back("--no-vtu");
   const pid_t parent = getpid();
   const pid_t pid = fork();
@@ -170,7 +185,7 @@ pid_t start_case(const std::string& out, const SweepCase& c, int threads, bool v
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(1);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | (resuming ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) {
       dup2(fd, 1);
       dup2(fd, 2);
@@ -297,7 +312,14 @@ int run_on_ranks(const SweepOptions& options, const std::vector<const SweepCase*
     } else {
       std::string status = "finished";
       try {
-        run_case(c.config, case_directory(options.out, c), true, true, threads, nullptr);
+        CaseRunOptions run_options;
+        run_options.quiet = true;
+        run_options.overwrite = true;
+        run_options.threads = threads;
+        if (case_state(options.out, c) == "resumable")
+          resume_case(resume_config(case_directory(options.out, c), -1.0), case_directory(options.out, c), run_options);
+        else
+          run_case(c.config, case_directory(options.out, c), run_options);
       } catch (const std::exception& e) {
         status = std::string("failed: ") + e.what();
       }

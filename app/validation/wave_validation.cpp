@@ -1,6 +1,7 @@
 // Wave validation cases of the paper (sections 2.2, 2.3) measured from probe series only.
 #include "app/validation/wave_validation.hpp"
 
+#include "app/case/run_file.hpp"
 #include "app/case/case_runner.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/case/probe_series.hpp"
@@ -102,7 +103,7 @@ double front_margin(const LinearWave& wave) { return 0.25 * wave.period; }
 // judged, and the particles' volume sum m/rho beside it, reported.
 void add_conservation_rows(std::vector<ValidationRow>& rows, const std::string& name, const std::string& run_directory,
                            double start, double end, const WaveValidationTolerances& tol) {
-  const ProbeSeries energy = read_probe_csv(run_directory + "/energy.csv");
+  const ProbeSeries energy = read_run_probes(run_directory, "energy");
   const std::vector<double>& time = energy.columns.at(0);
   auto mean_over = [&](const std::vector<double>& values) {
     double sum = 0.0;
@@ -167,7 +168,7 @@ double add_incident_rows(std::vector<ValidationRow>& rows, const std::string& na
   const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m,
                                            config.physics.gravity_m_s2);
   const WaveTrainTravel travel = wave_train_travel(config, layout, wave);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const auto& time = gauges.columns.at(0);
   const double target = config.wavemaker.height_m, margin = front_margin(wave);
   struct PairHeight {
@@ -279,7 +280,7 @@ std::pair<double, double> envelope_extreme(const Envelope& e, double distance, d
 std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, const std::string& run_directory,
                                                   const WaveValidationTolerances& tol, bool quiet, bool reuse) {
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const auto& time = gauges.columns.at(0);
   const double period = config.wavemaker.period_s, two_h = 2.0 * config.wavemaker.height_m;
   const double start = config.analysis.window_start_s, end = config.analysis.window_end_s;
@@ -366,7 +367,7 @@ std::vector<ValidationRow> validate_standing_wave(const CaseConfig& config, cons
 std::vector<ValidationRow> validate_long_standing_wave(const CaseConfig& config, const std::string& run_directory,
                                                        const WaveValidationTolerances& tol, bool quiet, bool reuse) {
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const auto& time = gauges.columns.at(0);
   const double period = config.wavemaker.period_s, two_h = 2.0 * config.wavemaker.height_m;
   const std::string name = "standing wave, 40 periods (2.2)";
@@ -418,7 +419,7 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
                                                   const WaveValidationTolerances& tol, bool quiet, bool reuse,
                                                   std::vector<std::pair<double, double>>* reference) {
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
+  const ProbeSeries pressure = read_run_probes(run_directory, "pressure");
   const auto& time = pressure.columns.at(0);
   const LinearWave wave = make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m,
                                            config.physics.gravity_m_s2);
@@ -451,7 +452,7 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
       face_gauge = &probe;
   double face_range = std::nan("");
   if (face_gauge) {
-    const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+    const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
     face_range = phase_averaged_range(gauges.columns.at(0), column(gauges, face_gauge->name + "_eta_m"), wave.period,
                                       start, end);
   }
@@ -549,7 +550,7 @@ std::vector<ValidationRow> validate_wall_pressure(const CaseConfig& config, cons
 std::vector<ValidationRow> validate_progressive_wave(const CaseConfig& config, const std::string& run_directory,
                                                      const WaveValidationTolerances& tol, bool quiet, bool reuse) {
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const auto& time = gauges.columns.at(0);
   const double period = config.wavemaker.period_s, target = config.wavemaker.height_m;
   const double start = config.analysis.window_start_s, end = config.analysis.window_end_s;
@@ -640,7 +641,7 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
                                                   const WaveValidationTolerances& tol, bool quiet, bool reuse) {
   check_sloshing_case(config);
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const auto& time = gauges.columns.at(0);
   const FlumeLayout layout = flume_layout(config);
   NonlinearTankSetup setup = sloshing_reference_setup(config, layout);
@@ -691,7 +692,7 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
   // case): the largest value of the phase-averaged record's acoustic-free harmonics over the wall
   // gauge's whole periods, each record over its own periods.
   if (!pressure_probes.empty()) {
-    const ProbeSeries pressure = read_probe_csv(run_directory + "/probes/pressure.csv");
+    const ProbeSeries pressure = read_run_probes(run_directory, "pressure");
     const PeriodStatistics& sph = sph_periods.front();  // the first gauge's periods
     const PeriodStatistics& reference = reference_periods.front();
     const int harmonics = acoustic_free_harmonics(config.sound_speed(), config.water.depth_m, reference.period);
@@ -734,7 +735,7 @@ std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config,
                              format_number(41.0 * linear_period) + " s (41 periods of " + format_number(linear_period) +
                              " s)");
   run_or_reuse(config, run_directory, quiet, reuse);
-  const ProbeSeries gauges = read_probe_csv(run_directory + "/probes/wave_gauges.csv");
+  const ProbeSeries gauges = read_run_probes(run_directory, "wave_gauges");
   const std::vector<double>& sph_eta = column(gauges, gauge->name + "_eta_m");
   setup.gauge_positions = {gauge_x(config, layout, gauge->name)};
   const NonlinearTankRecord exact = simulate_nonlinear_tank(setup, {}, config.time.duration_s, config.time.output_interval_s);

@@ -4,6 +4,7 @@
 #include "command_line_helpers.hpp"
 
 #include "app/case/probe_series.hpp"
+#include "app/case/run_file.hpp"
 #include "render/rgb_image.hpp"
 #include "render/vtu_writer.hpp"
 
@@ -99,7 +100,7 @@ TEST_CASE("flumelab figures draws figure 10 and the velocity lines at the figure
   CHECK(result.output.find("t = 0.4 s:  C (chamber.middle) eta = ") != std::string::npos);
 
   // Figures 11-12: the table holds the probe series' own values at those rows, exactly.
-  const ProbeSeries velocity = read_probe_csv((dir / "probes" / "velocity.csv").string());
+  const ProbeSeries velocity = read_run_probes(dir.string(), "velocity");  // run.h5, as figures reads it
   const ProbeSeries line = read_probe_csv((figures / "velocity_V_chamber.csv").string());
   REQUIRE(line.names == std::vector<std::string>{"z_m", "u_t0.2s_m_s", "w_t0.2s_m_s", "u_t0.4s_m_s", "w_t0.4s_m_s"});
   REQUIRE(line.columns[0].size() == 7);
