@@ -1,7 +1,9 @@
 // Particle output for ParaView: vtkXMLUnstructuredGridWriter per step, a .pvd written as plain text.
 #include "render/vtu_writer.hpp"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -167,13 +169,37 @@ void write_vtu(const FieldView& view, const std::string& path) {
   }
 }
 
+namespace {
+
+// Keeps the reader's first error message (and keeps VTK from printing it): a cut or damaged file is
+// an error of the command, not a blank picture.
+class ReaderErrors : public vtkCommand {
+ public:
+  static ReaderErrors* New() { return new ReaderErrors; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (message.empty() && data) message = static_cast<const char*>(data);
+  }
+  std::string message;
+};
+
+}  // namespace
+
 FieldSnapshot read_vtu(const std::string& path) {
-  if (!std::ifstream(path).good()) throw std::runtime_error("read_vtu: cannot open " + path);
+  if (!std::ifstream(path).good()) throw std::runtime_error(path + ": cannot open the snapshot");
   vtkNew<vtkXMLUnstructuredGridReader> reader;
+  vtkNew<ReaderErrors> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->AddObserver(vtkCommand::WarningEvent, errors);
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();
-  if (!grid || reader->GetErrorCode() != 0) throw std::runtime_error("read_vtu: could not read " + path);
+  if (!errors->message.empty()) {
+    std::string detail = errors->message;
+    if (const std::size_t at = detail.find("): "); at != std::string::npos) detail = detail.substr(at + 3);
+    while (!detail.empty() && (detail.back() == '\n' || detail.back() == ' ')) detail.pop_back();
+    throw std::runtime_error(path + ": the snapshot is damaged or cut short (" + detail + ")");
+  }
+  if (!grid || reader->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot be read as a VTU snapshot");
   FieldSnapshot snapshot;
   const vtkIdType n = grid->GetNumberOfPoints();
   snapshot.position.resize(static_cast<std::size_t>(n));

@@ -20,6 +20,7 @@ inline bool is_automatic(Real value) { return std::isnan(value); }
 struct CaseSection {
   std::string name = "unnamed";
   std::string description;
+  Real max_memory_gb = 16.0;   // a case estimated to need more is refused before anything is allocated
 };
 
 struct TankSection {

@@ -6,9 +6,21 @@
 
 #include "engine/waves/linear_wave_theory.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace flumelab {
+
+double estimated_particles(const CaseConfig& config) {
+  const double dp = config.sph.dp_m;
+  const double water_width = config.water.column_width_m > 0.0 ? config.water.column_width_m : config.tank.length_m;
+  const double fluid = water_width * config.water.depth_m / (dp * dp);
+  // Walls and bed a few layers thick, and the structure's walls up to the tank's height.
+  const double boundary = 4.0 * (config.tank.length_m + 2.0 * config.tank.height_m) / dp +
+                          (config.structure.type != StructureType::none ? 3.0 * 4.0 * config.tank.height_m / dp : 0.0);
+  return fluid + boundary;
+}
 
 std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
   std::vector<ConfigProblem> problems;
@@ -63,6 +75,28 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
   if (config.damping.start_x_m > 0.0 && config.damping.end_x_m <= config.damping.start_x_m)
     problems.push_back({"damping.end_x_m", "the damping zone must end after damping.start_x_m = " +
                                                format_number(config.damping.start_x_m) + " m"});
+  if (config.damping.start_x_m > 0.0 && config.damping.start_x_m >= config.tank.length_m)
+    problems.push_back({"damping.start_x_m", "the damping zone starts at " + format_number(config.damping.start_x_m) +
+                                                 " m, outside the tank (tank.length_m = " +
+                                                 format_number(config.tank.length_m) + " m); allowed 0 (none) or "
+                                                 "0 < start < tank.length_m"});
+  if (config.damping.start_x_m > 0.0 && config.damping.end_x_m > config.tank.length_m + 1e-9)
+    problems.push_back({"damping.end_x_m", "the damping zone ends at " + format_number(config.damping.end_x_m) +
+                                               " m, beyond the tank's end wall (tank.length_m = " +
+                                               format_number(config.tank.length_m) + " m); allowed up to it"});
+  if (config.analysis.window_end_s > 0.0 && config.analysis.window_end_s <= config.analysis.window_start_s)
+    problems.push_back({"analysis.window_end_s", "the analysis window ends at " +
+                                                     format_number(config.analysis.window_end_s) + " s, not after "
+                                                     "its start analysis.window_start_s = " +
+                                                     format_number(config.analysis.window_start_s) +
+                                                     " s; allowed 0 (end of the run) or a time after the start"});
+  const double particles = estimated_particles(config);
+  const double gigabytes = particles * estimated_bytes_per_particle / 1e9;
+  if (gigabytes > config.case_info.max_memory_gb)
+    problems.push_back({"sph.dp_m", "dp = " + format_number(dp) + " m makes about " + format_number(std::round(particles / 1e5) / 10.0) +
+                                        " million particles needing about " + format_number(std::round(gigabytes * 10.0) / 10.0) +
+                                        " GB, more than case.max_memory_gb = " + format_number(config.case_info.max_memory_gb) +
+                                        " GB; use a larger dp_m or raise case.max_memory_gb"});
   if (config.structure.type != StructureType::none && config.structure.width_m >= config.tank.length_m - 4.0 * dp)
     problems.push_back({"structure.width_m",
                         "the caisson leaves no water in front of it; allowed width < tank.length_m - 4 dp"});
@@ -116,6 +150,12 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
     const ProbeSpec& probe = config.probes[k];
     const std::string key = "probe[" + std::to_string(k + 1) + "] '" + probe.name + "'";
     if (probe.name.empty()) problems.push_back({key, "every probe needs a name"});
+    const bool safe = probe.name.size() <= 64 && std::all_of(probe.name.begin(), probe.name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+    });
+    if (!probe.name.empty() && !safe)
+      problems.push_back({key + ".name", "a probe name is used in CSV headers, HDF5 column names and file names: "
+                                         "allowed letters, digits, '_', '-' and '.', at most 64 characters"});
     for (std::size_t q = 0; q < k; ++q)
       if (config.probes[q].name == probe.name) problems.push_back({key + ".name", "probe names must be unique"});
     std::string problem;

@@ -93,6 +93,11 @@ std::vector<ParameterSpec> make_table() {
               [](C& c) -> std::string& { return c.case_info.name; }),
       text<C>("case.description", "Description", "free text describing the case",
               [](C& c) -> std::string& { return c.case_info.description; }),
+      number<C>("case.max_memory_gb", "Memory limit", "GB", 0.01, 100000.0,
+                "a case whose particles are estimated to need more memory than this (about 600 bytes a "
+                "particle: fields, neighbour lists, outputs) is refused before it is built; raise it on a "
+                "bigger machine",
+                [](C& c) -> Real& { return c.case_info.max_memory_gb; }),
 
       number<C>("tank.length_m", "Tank length", "m", 0.05, 100.0, "inner length of the tank or flume (x from 0)",
                 [](C& c) -> Real& { return c.tank.length_m; }),
@@ -113,7 +118,9 @@ std::vector<ParameterSpec> make_table() {
                 "which sloshing mode the initial velocity field has: k = mode pi / tank length (a whole number)",
                 [](C& c) -> Real& { return c.water.sloshing_mode; }),
 
-      number<C>("physics.gravity_m_s2", "Gravity", "m/s^2", 0.0, 100.0, "gravitational acceleration (downwards)",
+      number<C>("physics.gravity_m_s2", "Gravity", "m/s^2", 0.1, 100.0,
+                "gravitational acceleration (downwards); a flume needs it: the sound speed, the hydrostatic start "
+                "and every wave scale with it",
                 [](C& c) -> Real& { return c.physics.gravity_m_s2; }),
       number<C>("physics.rest_density_kg_m3", "Rest density", "kg/m^3", 1.0, 20000.0, "reference density rho0",
                 [](C& c) -> Real& { return c.physics.rest_density_kg_m3; }),

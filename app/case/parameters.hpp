@@ -72,6 +72,11 @@ std::string choice_name(const std::string& key, const CaseConfig& config);
 std::string probe_kind_name(ProbeKind kind);
 
 // One problem found in a config: the key and a sentence naming the allowed range.
+// Particles a config will have, estimated before anything is built (the memory check), and the
+// bytes each needs in a run (406 measured on the bench flume, with margin for the outputs).
+double estimated_particles(const CaseConfig& config);
+constexpr double estimated_bytes_per_particle = 600.0;
+
 struct ConfigProblem {
   std::string key;
   std::string message;

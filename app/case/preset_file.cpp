@@ -3,7 +3,9 @@
 
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -123,16 +125,36 @@ void read_probes(const toml::node& node, CaseConfig& config, const std::string& 
   }
 }
 
-// The preset's keys read into a config, without the whole-config checks.
-CaseConfig read_preset_text(const std::string& text, const std::string& source_name) {
-  toml::table root;
+toml::table parse_toml(const std::string& text, const std::string& source_name) {
   try {
-    root = toml::parse(text, source_name);
+    return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << source_name << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
     throw PresetError(m.str());
   }
+}
+
+// The line of each key the text sets ("time.duration_s" -> 12; "probe[2].x_m" for [[probe]] tables).
+std::map<std::string, int> key_lines(const toml::table& root) {
+  std::map<std::string, int> lines;
+  for (auto&& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    if (const toml::table* table = section_node.as_table()) {
+      for (auto&& [key, node] : *table) lines[section + "." + std::string(key.str())] = static_cast<int>(node.source().begin.line);
+    } else if (const toml::array* array = section_node.as_array()) {
+      for (std::size_t k = 0; k < array->size(); ++k)
+        if (const toml::table* probe = (*array)[k].as_table())
+          for (auto&& [key, node] : *probe)
+            lines["probe[" + std::to_string(k + 1) + "]." + std::string(key.str())] = static_cast<int>(node.source().begin.line);
+    }
+  }
+  return lines;
+}
+
+// The preset's keys read into a config, without the whole-config checks.
+CaseConfig read_preset_text(const std::string& text, const std::string& source_name) {
+  toml::table root = parse_toml(text, source_name);
   CaseConfig config;
   std::vector<std::string> errors;
   std::set<std::string> sections;
@@ -181,29 +203,82 @@ CaseConfig read_preset_text(const std::string& text, const std::string& source_n
 
 }  // namespace
 
-CaseConfig parse_preset(const std::string& text, const std::string& source_name) {
-  CaseConfig config = read_preset_text(text, source_name);
-  check_config(config, source_name);
-  return config;
-}
+namespace {
 
-void check_config(const CaseConfig& config, const std::string& source_name) {
-  const auto problems = validate_config(config);
+// Each problem as "SOURCE:LINE: key 'K': ..." where the text sets K (or its probe), "SOURCE: key ..."
+// for a key left at its default, "--set K=V: ..." for one set on the command line.
+void throw_problems(const std::vector<ConfigProblem>& problems, const std::string& source_name,
+                    const std::map<std::string, int>& lines, const std::vector<std::string>& overrides) {
   if (problems.empty()) return;
   std::string message;
-  for (const auto& p : problems)
-    message += (message.empty() ? "" : "\n") + source_name + ": key '" + p.key + "': " + p.message;
+  for (const auto& p : problems) {
+    std::string where = source_name;
+    std::string lookup = p.key;
+    // "probe[2] 'G2'.x_m" names the probe; the line table knows it as "probe[2].x_m".
+    if (const std::size_t quote = lookup.find(" '"); lookup.rfind("probe[", 0) == 0 && quote != std::string::npos) {
+      const std::size_t end = lookup.find('\'', quote + 2);
+      lookup = lookup.substr(0, quote) + (end != std::string::npos ? lookup.substr(end + 1) : std::string());
+    }
+    for (const auto& o : overrides)
+      if (o.rfind(p.key + "=", 0) == 0) where = "--set " + o;
+    if (where == source_name) {
+      auto line = lines.find(lookup);
+      if (line == lines.end() && lookup.rfind("probe[", 0) == 0)  // the probe's first key
+        for (auto it = lines.begin(); it != lines.end(); ++it)
+          if (it->first.rfind(lookup.substr(0, lookup.find(']') + 1), 0) == 0 &&
+              (line == lines.end() || it->second < line->second))
+            line = it;
+      if (line != lines.end()) where += ":" + std::to_string(line->second);
+    }
+    message += (message.empty() ? "" : "\n") + where + ": key '" + p.key + "': " + p.message;
+  }
   throw PresetError(message);
 }
 
-CaseConfig load_preset(const std::string& path, const std::vector<std::string>& overrides) {
+constexpr std::uintmax_t largest_preset_bytes = 1 << 20;
+
+// The text of a preset file, refusing what is not one before reading it.
+std::string read_preset_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error || !fs::exists(status)) throw PresetError(path + ": no such preset file");
+  if (fs::is_directory(status))
+    throw PresetError(path + ": is a folder, not a preset file (a TOML file such as presets/fig10.toml)");
+  if (!fs::is_regular_file(status))
+    throw PresetError(path + ": is not a regular file (a device or a pipe): a preset is a TOML text file");
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error || size > largest_preset_bytes)
+    throw PresetError(path + ": is " + std::to_string(size) + " bytes: a preset is a few kilobytes of TOML (at most " +
+                      std::to_string(largest_preset_bytes) + " bytes)");
   std::ifstream in(path);
   if (!in) throw PresetError(path + ": cannot open the preset file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  CaseConfig config = read_preset_text(buffer.str(), path);
+  return buffer.str();
+}
+
+}  // namespace
+
+CaseConfig parse_preset(const std::string& text, const std::string& source_name) {
+  CaseConfig config = read_preset_text(text, source_name);
+  throw_problems(validate_config(config), source_name, key_lines(parse_toml(text, source_name)), {});
+  return config;
+}
+
+void check_config(const CaseConfig& config, const std::string& source_name) {
+  throw_problems(validate_config(config), source_name, {}, {});
+}
+
+CaseConfig load_preset(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string text = read_preset_file(path);
+  const toml::table root = parse_toml(text, path);
+  if (root.empty())
+    throw PresetError(path + ": holds no settings (an empty file, or comments only); a preset sets at least "
+                      "[case] name and the tank; see presets/ for examples, or `flumelab run presets/fig10.toml`");
+  CaseConfig config = read_preset_text(text, path);
   apply_overrides(config, overrides, "--set");
-  check_config(config, overrides.empty() ? path : path + " (with command-line overrides)");
+  throw_problems(validate_config(config), path, key_lines(root), overrides);
   return config;
 }
 

@@ -2,6 +2,7 @@
 #include "app/case/probe_series.hpp"
 
 #include <filesystem>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -63,15 +64,29 @@ ProbeSeries read_probe_csv(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open the probe series");
   ProbeSeries series;
   std::string line;
-  std::getline(in, line);
+  if (!std::getline(in, line) || line.empty())
+    throw std::runtime_error(path + ":1: no header row (an empty or damaged file)");
   std::stringstream header(line);
   std::string cell;
   while (std::getline(header, cell, ',')) series.names.push_back(cell);
   series.columns.resize(series.names.size());
+  long number = 1;
   while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
     std::stringstream row(line);
-    for (std::size_t k = 0; k < series.names.size() && std::getline(row, cell, ','); ++k)
-      series.columns[k].push_back(std::stod(cell));
+    std::size_t k = 0;
+    for (; k < series.names.size() && std::getline(row, cell, ','); ++k) {
+      char* end = nullptr;
+      const double value = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end == cell.c_str() || *end != '\0')
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": column '" + series.names[k] + "': '" + cell +
+                                 "' is not a number");
+      series.columns[k].push_back(value);
+    }
+    if (k != series.names.size() || std::getline(row, cell, ','))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": the row does not have the header's " +
+                               std::to_string(series.names.size()) + " cells (a cut or damaged file?)");
   }
   return series;
 }
