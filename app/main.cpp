@@ -3,7 +3,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+
+namespace {
+
+// A finite number > 0 (or >= 0): CLI11's own checks let NaN through.
+CLI::Validator finite_number(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value) || value < 0.0 || (!zero_allowed && value == 0.0))
+          return "'" + text + "' must be a finite number " + (zero_allowed ? ">= 0" : "> 0");
+        return std::string();
+      },
+      zero_allowed ? "NUMBER >= 0" : "NUMBER > 0");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"flumelab: SPH numerical wave flume for caisson breakwaters (Tang et al. 2024)"};
@@ -28,11 +47,11 @@ int main(int argc, char** argv) {
 
   flumelab::BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "measure the cost of a time step");
-  bench_cmd->add_option("--dp", bench.dp, "particle spacing of the still-water flume (m)");
+  bench_cmd->add_option("--dp", bench.dp, "particle spacing of the still-water flume (m)")->check(finite_number(false));
   bench_cmd->add_option("--preset", bench.preset, "bench this preset instead of the still-water flume");
   bench_cmd->add_option("--set", bench.overrides, "override a preset key: --set sph.coefh=1.5 (repeatable)");
   bench_cmd->add_option("--steps", bench.steps, "number of timed steps")->check(CLI::Range(1, 1000000));
-  bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)");
+  bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
   bench_cmd->add_option("--after", bench.after_s,
                         "simulate this many seconds untimed first, so a preset is timed with its waves developed")
@@ -51,13 +70,20 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"flumelab", "paper"}));
   validate_cmd->add_flag("--json", validate.json, "print a JSON array");
   validate_cmd->add_flag("--quiet", validate.quiet, "no progress lines");
-  validate_cmd->add_option("--threads", validate.threads, "OpenMP threads (default: all cores)");
+  validate_cmd->add_option("--threads", validate.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
   validate_cmd->add_option("--out", validate.work_directory, "directory for the wave cases' run directories");
   validate_cmd->add_option("--case", validate.cases, "run only these cases (repeatable; default: all)")
       ->check(CLI::IsMember({"hydrostatic", "dam-break", "plate", "slot-drain", "progressive-wave", "standing-wave",
                              "standing-wave-40", "sloshing", "sloshing-40", "wall-pressure"}));
   validate_cmd->add_flag("--reuse", validate.reuse,
                          "measure finished wave-case runs already in --out whose preset.toml matches, without rerunning");
+
+  flumelab::ExportOptions export_options;
+  auto* export_cmd = app.add_subcommand("export", "write a run's run.h5 tables in other formats");
+  export_cmd->add_option("run_dir", export_options.run_directory, "run directory")->required();
+  export_cmd->add_flag("--csv", export_options.csv, "probe tables as RUN_DIR/probes/*.csv and RUN_DIR/energy.csv");
+  export_cmd->add_flag("--quiet", export_options.quiet, "do not list the files written");
 
   flumelab::AnalyzeOptions analyze;
   auto* analyze_cmd = app.add_subcommand("analyze", "reflection analysis (H_I, H_R, K_r) of a finished run");
@@ -75,8 +101,8 @@ int main(int argc, char** argv) {
   auto* sweep_out = sweep_cmd->add_option("--out", sweep.out, "sweep directory: cases/ and results.csv");
   sweep_cmd->add_flag("--list", sweep.list, "print the grid with B/L, d/L, H/L and the design model's K_r; run nothing")
       ->excludes(sweep_out);
-  sweep_cmd->add_option("--dp", sweep.dp, "particle spacing of every case (m)");
-  sweep_cmd->add_option("--duration", sweep.duration, "simulated time of every case (s)");
+  sweep_cmd->add_option("--dp", sweep.dp, "particle spacing of every case (m)")->check(finite_number(false));
+  sweep_cmd->add_option("--duration", sweep.duration, "simulated time of every case (s)")->check(finite_number(true));
   sweep_cmd->add_option("--set", sweep.overrides, "override a preset key in every case (repeatable)");
   sweep_cmd->add_option("--limit", sweep.limit, "run only the first N cases of the grid")->check(CLI::Range(1, 100000));
   sweep_cmd->add_option("--jobs", sweep.jobs, "cases at once (default 1)")->check(CLI::Range(1, 256));
@@ -156,6 +182,7 @@ int main(int argc, char** argv) {
     if (*bench_cmd) return flumelab::bench_command(bench);
     if (*validate_cmd) return flumelab::validate_command(validate);
     if (*analyze_cmd) return flumelab::analyze_command(analyze);
+    if (*export_cmd) return flumelab::export_command(export_options);
     if (*plot_sweep_cmd) return flumelab::plot_sweep_command(plot_sweep);
     if (*figures_cmd) return flumelab::figures_command(figures);
     if (*sweep_cmd) {

@@ -176,11 +176,14 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
       problems.push_back({key + ".z_m", "the velocity point is above still water (" +
                                             format_number(config.water.depth_m) + " m)"});
   }
-  for (const std::string* gauge : {&config.analysis.gauge_1, &config.analysis.gauge_2, &config.analysis.gauge_3}) {
+  const std::pair<const char*, const std::string*> gauges[] = {{"analysis.gauge_1", &config.analysis.gauge_1},
+                                                                 {"analysis.gauge_2", &config.analysis.gauge_2},
+                                                                 {"analysis.gauge_3", &config.analysis.gauge_3}};
+  for (const auto& [key, gauge] : gauges) {
     if (gauge->empty()) continue;
     bool found = false;
     for (const auto& probe : config.probes) found = found || (probe.name == *gauge && probe.kind == ProbeKind::wave_gauge);
-    if (!found) problems.push_back({"analysis", "gauge '" + *gauge + "' is not a wave-gauge probe of this preset"});
+    if (!found) problems.push_back({key, "gauge '" + *gauge + "' is not a wave-gauge probe of this preset"});
   }
   return problems;
 }

@@ -126,3 +126,13 @@ bool has_run_probes(const std::string& run_directory, const std::string& kind);
 std::vector<std::string> export_probe_csv(const std::string& run_directory);
 
 }  // namespace flumelab
+
+namespace flumelab {
+
+struct ReflectionReport;
+
+// Writes the report into RUN_DIR/run.h5 as /analysis (replacing an earlier one; the file is
+// rewritten aside and renamed). Returns false when the run has no run.h5.
+bool write_run_analysis(const std::string& run_directory, const ReflectionReport& report);
+
+}  // namespace flumelab

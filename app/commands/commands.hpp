@@ -108,6 +108,15 @@ struct AnalyzeOptions {
 };
 int analyze_command(const AnalyzeOptions& options);
 
+// `flumelab export RUN_DIR --csv`: run.h5's tables as RUN_DIR/probes/*.csv and energy.csv.
+// Exit 0 ok, 1 I/O failure, 2 bad input (no run.h5, nothing asked for).
+struct ExportOptions {
+  std::string run_directory;
+  bool csv = false;
+  bool quiet = false;
+};
+int export_command(const ExportOptions& options);
+
 // `flumelab geometry PRESET`: the built structure as a picture (PNG) and boundary.vtu in --out, and
 // per wall the requested and realised porosity, slot count and slot height (--json: one object).
 struct GeometryOptions {
