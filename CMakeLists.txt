@@ -26,6 +26,14 @@ if(FLUMELAB_NATIVE_ARCH)
   endif()
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target (scripts/test builds the fast
+# tests this way in build-sanitize/ after the Release suite). Undefined behaviour aborts the test.
+option(FLUMELAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(FLUMELAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)

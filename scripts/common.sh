@@ -12,6 +12,7 @@ FLUMELAB_PACKAGES=(
   catch2 libtomlplusplus-dev libcli11-dev libpng-dev
   libopenmpi-dev openmpi-bin
   ffmpeg
+  python3-h5py
 )
 
 install_packages() {
@@ -35,4 +36,18 @@ install_packages() {
 build_project() {
   cmake -S "$FLUMELAB_ROOT" -B "$FLUMELAB_BUILD" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$FLUMELAB_BUILD" -j 2
+}
+
+# The fast tests once more, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-sanitize/, -O1 with debug information): any report fails the run.
+FLUMELAB_SANITIZE_BUILD="${FLUMELAB_SANITIZE_BUILD:-$FLUMELAB_ROOT/build-sanitize}"
+sanitized_fast_tests() {
+  cmake -S "$FLUMELAB_ROOT" -B "$FLUMELAB_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -ffp-contract=off" -DFLUMELAB_SANITIZE=ON
+  cmake --build "$FLUMELAB_SANITIZE_BUILD" -j 2
+  (cd "$FLUMELAB_SANITIZE_BUILD" &&
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$FLUMELAB_ROOT/tests/sanitizer-suppressions/lsan.txt" \
+    LSAN_OPTIONS="suppressions=$FLUMELAB_ROOT/tests/sanitizer-suppressions/lsan.txt" \
+    UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    ctest --output-on-failure -j 2 --timeout 1500 -L fast)
 }

@@ -18,8 +18,10 @@ function(flumelab_test_program target folder)
   # ';') fails instead of passing without running anything.
   catch_discover_tests(${target} TEST_SPEC "~[slow]" EXTRA_ARGS --warn NoTests
                        PROPERTIES LABELS fast ENVIRONMENT "OMP_NUM_THREADS=2")
+  # Whole cases run one thread each, two at a time (scripts/test: ctest -j 2): on two cores that is
+  # faster than two threads one at a time, and the results are the same bits.
   catch_discover_tests(${target} TEST_SPEC "[slow]" EXTRA_ARGS --warn NoTests
-                       PROPERTIES LABELS slow ENVIRONMENT "OMP_NUM_THREADS=2")
+                       PROPERTIES LABELS slow ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 flumelab_test_program(flumelab_engine_tests engine flumelab_engine)

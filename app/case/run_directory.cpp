@@ -27,7 +27,7 @@ bool is_run_directory(const std::string& run_directory) {
 const std::vector<std::string>& run_output_names() {
   static const std::vector<std::string> names = {
       "status.json", "preset.toml", "summary.json", "energy.csv", "probes",     "vtu",          "frames",
-      "plots",       "figures",     "run.pvd",      "run.h5",     "run.h5.tmp", "run.xmf",      "run.xmf.tmp",
+      "plots",       "figures",     "run.pvd",      "run.h5",     "run.h5.tmp", "run.xdmf",      "run.xdmf.tmp",
       "snapshots",   "checkpoint.h5", "checkpoint.h5.tmp"};
   return names;
 }

@@ -151,6 +151,8 @@ void RunFileWriter::write_snapshot(const Simulation& simulation, int index) {
     });
     file.set_attribute("/", "time_s", simulation.time());
     file.set_attribute("/", "index", static_cast<double>(index));
+    file.set_attribute("/", "particle_spacing_m", simulation.particle_spacing());
+    file.set_attribute("/", "smoothing_length_m", simulation.smoothing_length());
     file.close();
   }
   commit_file(temporary, path);
@@ -280,7 +282,7 @@ bool RunFileWriter::flush(bool force) {
   const std::string path = (run / "run.h5").string(), temporary = path + ".tmp";
   write_file(temporary);
   commit_file(temporary, path);
-  const std::string xdmf = (run / "run.xmf").string();
+  const std::string xdmf = (run / "run.xdmf").string();
   write_xdmf(xdmf + ".tmp");
   commit_file(xdmf + ".tmp", xdmf);
   last_flush_ = now;

@@ -9,7 +9,7 @@
 //   /checkpoint           the whole state (RUN_DIR/checkpoint.h5, linked here)
 // run.h5 is written aside and renamed into place at every flush, so after a kill at any moment it
 // is the whole file of the last flush; the snapshots and the checkpoint are written the same way.
-// RUN_DIR/run.xmf describes the snapshots for ParaView's XDMF reader.
+// RUN_DIR/run.xdmf describes the snapshots for ParaView's XDMF reader.
 #pragma once
 #include "app/case/flume_case.hpp"
 #include "app/case/probe_series.hpp"
@@ -57,7 +57,7 @@ class RunFileWriter : public ProbeSeriesSink {
   // /checkpoint links to RUN_DIR/checkpoint.h5 from the next flush on.
   void link_checkpoint() { checkpoint_linked_ = true; }
 
-  // Rewrites run.h5 (aside, fsync, rename) and run.xmf when `force` or the flush interval has
+  // Rewrites run.h5 (aside, fsync, rename) and run.xdmf when `force` or the flush interval has
   // passed. Returns whether it wrote.
   bool flush(bool force);
 

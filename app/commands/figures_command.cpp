@@ -214,7 +214,7 @@ int figures_command(const FiguresOptions& options) {
     const std::vector<FrameStyle> styles = {FrameStyle::pressure, FrameStyle::wave_pressure, FrameStyle::velocity};
     std::vector<std::vector<RgbImage>> grid;
     for (std::size_t j = 0; j < times.size(); ++j) {
-      FieldSnapshot snapshot = read_vtu(chosen[j]->path);
+      FieldSnapshot snapshot = read_run_snapshot(chosen[j]->path);
       snapshot.title = case_title(config);
       snapshot.still_water_level = still_water_line(config);
       std::vector<RgbImage> row;

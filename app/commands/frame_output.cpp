@@ -1,6 +1,10 @@
 // Visual outputs of a run: VTU series with run.pvd and boundary.vtu, rendered PNG frames.
 #include "app/commands/frame_output.hpp"
 
+#include "app/case/hdf5_file.hpp"
+#include "app/case/preset_file.hpp"
+#include "app/case/run_file.hpp"
+
 #include "app/case/flume_layout.hpp"
 #include "engine/waves/linear_wave_theory.hpp"
 
@@ -200,6 +204,44 @@ void VtuOutput::on_output(const Simulation& simulation, int output_index) {
   milliseconds_ += elapsed_ms(start);
 }
 
+FieldSnapshot read_run_snapshot(const std::string& path) {
+  if (fs::path(path).extension() != ".h5") return read_vtu(path);
+  const Hdf5File file = Hdf5File::open(path);
+  FieldSnapshot snapshot;
+  snapshot.time = file.number_attribute("/", "time_s");
+  const std::size_t n = file.info("/position").dimensions.at(0);
+  auto vectors = [&](const char* name, std::vector<Eigen::Vector2d>& out) {
+    const Hdf5DatasetInfo info = file.info(name);
+    if (info.dimensions != std::vector<std::uint64_t>{n, 2})
+      throw std::runtime_error(path + ": " + name + ": not " + std::to_string(n) + " x 2 values");
+    out.resize(n);
+    file.read(name, Hdf5Element::float64, out.data());
+  };
+  auto scalars = [&](const char* name, Hdf5Element element, auto& out) {
+    if (file.info(name).elements() != n) throw std::runtime_error(path + ": " + name + ": not " + std::to_string(n) + " values");
+    out.resize(n);
+    file.read(name, element, out.data());
+  };
+  vectors("/position", snapshot.position);
+  vectors("/velocity", snapshot.velocity);
+  scalars("/pressure", Hdf5Element::float64, snapshot.pressure);
+  scalars("/density", Hdf5Element::float64, snapshot.density);
+  scalars("/kind", Hdf5Element::uint8, snapshot.kind);
+  snapshot.particle_spacing = file.number_attribute("/", "particle_spacing_m");
+  snapshot.smoothing_length = file.number_attribute("/", "smoothing_length_m");
+  // Title and still-water line as the run drew them: from the run's preset.
+  const fs::path preset = fs::path(path).parent_path().parent_path() / "preset.toml";
+  if (fs::is_regular_file(preset)) {
+    try {
+      const CaseConfig config = load_preset(preset.string());
+      snapshot.title = case_title(config);
+      snapshot.still_water_level = still_water_line(config);
+    } catch (const PresetError&) {
+    }
+  }
+  return snapshot;
+}
+
 void VtuOutput::resume(std::size_t snapshots) {
   const fs::path run(run_directory_);
   std::vector<PvdEntry> kept;
@@ -215,6 +257,15 @@ void VtuOutput::resume(std::size_t snapshots) {
 std::vector<RunSnapshot> run_snapshots(const std::string& run_directory) {
   const fs::path run(run_directory);
   std::vector<RunSnapshot> snapshots;
+  // run.h5's snapshots where it has them (runs of this version), else the VTU series.
+  if (fs::is_regular_file(run / "run.h5")) {
+    char name[32];
+    for (const RunSnapshotEntry& entry : RunReader(run_directory).snapshots()) {
+      std::snprintf(name, sizeof name, "%05d.h5", entry.index);
+      snapshots.push_back({entry.time, (run / "snapshots" / name).string()});
+    }
+    if (!snapshots.empty()) return snapshots;
+  }
   for (const fs::path& collection : {run / "run.pvd", run / "vtu" / "particles.pvd"}) {
     if (!fs::is_regular_file(collection)) continue;
     for (const PvdEntry& entry : read_pvd(collection.string()))

@@ -82,7 +82,10 @@ struct RunSnapshot {
 };
 // The run's snapshots in order: RUN_DIR/run.pvd, else RUN_DIR/vtu/particles.pvd, else
 // vtu/particles_*.vtu by name (times 0); empty when there are none. Throws on an unreadable .pvd.
+// run.h5's snapshots (RUN_DIR/snapshots/*.h5) where the run has them, else the VTU series.
 std::vector<RunSnapshot> run_snapshots(const std::string& run_directory);
+// One snapshot of run_snapshots(), from its .h5 or .vtu file.
+FieldSnapshot read_run_snapshot(const std::string& path);
 
 // Writes the boundary particles (kind != fluid) of a view as one .vtu file.
 void write_boundary_vtu(const FieldView& view, const std::string& path);

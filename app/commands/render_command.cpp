@@ -102,8 +102,8 @@ int render_command(const RenderOptions& options) {
     return 1;
   }
   if (snapshots.empty()) {
-    std::cerr << "flumelab render: bad input: no VTU snapshots in " << options.run_directory
-              << " (no run.pvd or vtu/particles_*.vtu; was the run made with --no-vtu?)\n";
+    std::cerr << "flumelab render: bad input: no snapshots in " << options.run_directory
+              << " (none in run.h5, no run.pvd or vtu/particles_*.vtu)\n";
     return 2;
   }
   const std::string ffmpeg = options.mp4 ? find_on_path("ffmpeg") : std::string();
@@ -130,7 +130,7 @@ int render_command(const RenderOptions& options) {
     if (options.smooth) frame_options.frame.smooth_pressure = true;
     frames = std::make_unique<FrameOutput>(run_directory.string(), "", std::nan(""), frame_options);
     for (std::size_t k = 0; k < snapshots.size(); ++k) {
-      const FieldSnapshot snapshot = read_vtu(snapshots[k].path);
+      const FieldSnapshot snapshot = read_run_snapshot(snapshots[k].path);
       frames->write_frames(snapshot.view(), static_cast<int>(k));
     }
     frames->finish();

@@ -86,7 +86,7 @@ int run_command(const RunOptions& options) {
   if (!options.quiet) {
     const VtuOutput* vtu = outputs.vtu();
     const FrameOutput* frames = outputs.frames();
-    std::string listing = "preset.toml, run.h5, run.xmf, snapshots/, checkpoint.h5, energy.csv, probes/";
+    std::string listing = "preset.toml, run.h5, run.xdmf, snapshots/, checkpoint.h5, energy.csv, probes/";
     if (vtu && vtu->steps() > 0) listing += ", run.pvd, vtu/";
     if (frames && frames->frames() > 0) listing += ", frames/";
     std::fprintf(stderr, "finished: %lld steps, %.3f s simulated in %.1f s wall; outputs in %s (%s)\n",
