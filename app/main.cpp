@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   auto* export_cmd = app.add_subcommand("export", "write a run's run.h5 tables in other formats");
   export_cmd->add_option("run_dir", export_options.run_directory, "run directory")->required();
   export_cmd->add_flag("--csv", export_options.csv, "probe tables as RUN_DIR/probes/*.csv and RUN_DIR/energy.csv");
+  export_cmd->add_option("--h5", export_options.h5, "one self-contained HDF5 file (snapshots and checkpoint copied in)");
   export_cmd->add_flag("--quiet", export_options.quiet, "do not list the files written");
 
   flumelab::AnalyzeOptions analyze;

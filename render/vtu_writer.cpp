@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
@@ -27,6 +28,21 @@
 #include <stdexcept>
 
 namespace flumelab {
+
+namespace {
+
+// Keeps the reader's first error message (and keeps VTK from printing it): a cut or damaged file is
+// an error of the command, not a blank picture.
+class ReaderErrors : public vtkCommand {
+ public:
+  static ReaderErrors* New() { return new ReaderErrors; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (message.empty() && data) message = static_cast<const char*>(data);
+  }
+  std::string message;
+};
+
+}  // namespace
 
 namespace {
 
@@ -164,25 +180,17 @@ void write_vtu(const FieldView& view, const std::string& path) {
   writer->SetCompressorTypeToZLib();
   writer->SetCompressionLevel(1);  // fastest zlib level: 46-48 instead of 76-80 ms per snapshot (README)
   writer->SetHeaderTypeToUInt64();
+  vtkNew<ReaderErrors> errors;  // keeps VTK's own message off stderr
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
   if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    throw std::runtime_error("write_vtu: could not write " + path);
+    const unsigned long code = writer->GetErrorCode();
+    const std::string why = code == vtkErrorCode::OutOfDiskSpaceError ? "No space left on device"
+                            : code == vtkErrorCode::CannotOpenFileError ? "cannot open the file"
+                                                                        : vtkErrorCode::GetStringFromErrorCode(code);
+    throw std::runtime_error(path + ": cannot be written (" + why + ")");
   }
 }
 
-namespace {
-
-// Keeps the reader's first error message (and keeps VTK from printing it): a cut or damaged file is
-// an error of the command, not a blank picture.
-class ReaderErrors : public vtkCommand {
- public:
-  static ReaderErrors* New() { return new ReaderErrors; }
-  void Execute(vtkObject*, unsigned long, void* data) override {
-    if (message.empty() && data) message = static_cast<const char*>(data);
-  }
-  std::string message;
-};
-
-}  // namespace
 
 FieldSnapshot read_vtu(const std::string& path) {
   if (!std::ifstream(path).good()) throw std::runtime_error(path + ": cannot open the snapshot");
@@ -242,7 +250,8 @@ void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   out << pvd_head;
   for (const PvdEntry& entry : entries) out << dataset_line(entry);
   out << pvd_tail;
-  if (!out) throw std::runtime_error("write_pvd: error writing " + path);
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot be written (a full disk?)");
 }
 
 std::vector<PvdEntry> read_pvd(const std::string& path) {
@@ -283,7 +292,8 @@ void PvdAppender::append(const PvdEntry& entry) {
   out.seekp(closing_offset_);
   const std::string line = dataset_line(entry);
   out << line << pvd_tail;
-  if (!out) throw std::runtime_error("PvdAppender: error writing " + path_);
+  out.flush();
+  if (!out) throw std::runtime_error(path_ + ": cannot be written (a full disk?)");
   closing_offset_ += static_cast<long long>(line.size());
 }
 

@@ -189,7 +189,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
   }
 
   Runner runner(simulation, config.time.duration_s, config.time.output_interval_s);
-  runner.set_stop_request(options.stop);
+  runner.set_control(options.control);
   EnergySeriesWriter energy(directory.file("energy.csv"), flume, resume != nullptr, &run_file);
   CsvProbeSink csv_sink(directory.file("probes"), resume != nullptr);
   TeeProbeSink probe_sink({&csv_sink, &run_file});

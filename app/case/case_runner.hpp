@@ -40,7 +40,7 @@ struct CaseRunOptions {
   bool overwrite = false;
   int threads = 1;                          // in use (apply_thread_count), for the summary
   double checkpoint_interval_s = -1.0;      // < 0: the preset's time.checkpoint_interval_s
-  const std::atomic<bool>* stop = nullptr;  // set (by a signal) to checkpoint and stop between steps
+  RunControl* control = nullptr;            // pause, step, stop from another thread (a signal, a GUI)
   RunOutputs* outputs = nullptr;
 };
 

@@ -413,6 +413,31 @@ std::vector<RunSnapshotEntry> RunReader::snapshots() const {
   return entries;
 }
 
+std::uintmax_t export_packed_h5(const std::string& run_directory, const std::string& path) {
+  const RunReader reader(run_directory);
+  if (!reader.has_run_file()) throw std::runtime_error(run_directory + "/run.h5: no run file to export from");
+  const Hdf5File source = Hdf5File::open(reader.path());
+  const std::string temporary = path + ".tmp";
+  {
+    Hdf5File target = Hdf5File::create(temporary);
+    Hdf5Handle copy(H5Pcreate(H5P_OBJECT_COPY));
+    H5Pset_copy_object(copy.id(), H5O_COPY_EXPAND_EXT_LINK_FLAG);
+    for (const std::string& name : source.members("/")) {
+      if (!source.exists("/" + name)) continue;  // a dangling link (a checkpoint not written yet)
+      if (H5Ocopy(source.id(), name.c_str(), target.id(), name.c_str(), copy.id(), H5P_DEFAULT) < 0)
+        throw_hdf5_error(reader.path(), "/" + name, "cannot copy into " + temporary);
+    }
+    // The root's attributes (version, revision, case) go with it.
+    for (const char* attribute : {"flumelab_version", "git_revision", "case", "layout"})
+      if (source.has_attribute("/", attribute))
+        target.set_attribute("/", attribute, source.string_attribute("/", attribute));
+    target.set_attribute("/", "packed_from", fs::absolute(run_directory).string());
+    target.close();
+  }
+  commit_file(temporary, path);
+  return fs::file_size(path);
+}
+
 std::vector<std::string> export_probe_csv(const std::string& run_directory) {
   const RunReader reader(run_directory);
   if (!reader.has_run_file()) throw std::runtime_error(run_directory + "/run.h5: no run file to export from");

@@ -122,6 +122,10 @@ class RunReader {
 ProbeSeries read_run_probes(const std::string& run_directory, const std::string& kind);
 bool has_run_probes(const std::string& run_directory, const std::string& kind);
 
+// One self-contained HDF5 file with everything run.h5 links (the snapshots and the checkpoint
+// copied in): the run as a single file to share. Written aside and renamed; returns its bytes.
+std::uintmax_t export_packed_h5(const std::string& run_directory, const std::string& path);
+
 // RUN_DIR/probes/<kind>.csv for every probe table of run.h5 (and energy.csv). Returns the files.
 std::vector<std::string> export_probe_csv(const std::string& run_directory);
 

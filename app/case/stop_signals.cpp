@@ -21,7 +21,7 @@ sigset_t stop_set() {
 
 }  // namespace
 
-StopSignals::StopSignals() {
+StopSignals::StopSignals(RunControl& control) : control_(control) {
   const sigset_t set = stop_set();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   watcher_ = std::thread([this] {
@@ -30,9 +30,9 @@ StopSignals::StopSignals() {
     while (!done_.load()) {
       const int number = sigtimedwait(&waited, nullptr, &tick);
       if (number == SIGINT || number == SIGTERM) {
-        if (stop_.load()) continue;  // a second signal while the checkpoint is written: it is being stopped
+        if (control_.stop_requested()) continue;  // a second signal while the checkpoint is written
         signal_.store(number);
-        stop_.store(true);
+        control_.request_stop();
         std::fprintf(stderr, "\nflumelab: %s received: stopping after this step and writing a checkpoint\n",
                      number == SIGINT ? "SIGINT" : "SIGTERM");
       }

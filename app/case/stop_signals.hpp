@@ -1,7 +1,9 @@
 // SIGINT and SIGTERM as a request to stop a run between two steps: the signals are blocked in every
-// thread and one watcher thread waits for them (sigtimedwait) and sets a flag the runner reads, so
-// no handler runs inside the solver and no global state is needed.
+// thread and one watcher thread waits for them (sigtimedwait) and asks the run's RunControl to
+// stop, so no handler runs inside the solver and no global state is needed.
 #pragma once
+#include "engine/sph/run_control.hpp"
+
 #include <atomic>
 #include <thread>
 
@@ -11,17 +13,15 @@ class StopSignals {
  public:
   // Blocks SIGINT and SIGTERM in this thread (and the threads it starts later: construct it before
   // OpenMP starts its threads) and starts the watcher.
-  StopSignals();
+  explicit StopSignals(RunControl& control);
   ~StopSignals();
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
 
-  const std::atomic<bool>* flag() const { return &stop_; }
-  bool requested() const { return stop_.load(); }
   int signal_number() const { return signal_.load(); }
 
  private:
-  std::atomic<bool> stop_{false};
+  RunControl& control_;
   std::atomic<bool> done_{false};
   std::atomic<int> signal_{0};
   std::thread watcher_;

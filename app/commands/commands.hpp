@@ -108,11 +108,13 @@ struct AnalyzeOptions {
 };
 int analyze_command(const AnalyzeOptions& options);
 
-// `flumelab export RUN_DIR --csv`: run.h5's tables as RUN_DIR/probes/*.csv and energy.csv.
+// `flumelab export RUN_DIR --csv`: run.h5's tables as RUN_DIR/probes/*.csv and energy.csv;
+// `--h5 FILE`: the run as one self-contained HDF5 file.
 // Exit 0 ok, 1 I/O failure, 2 bad input (no run.h5, nothing asked for).
 struct ExportOptions {
   std::string run_directory;
   bool csv = false;
+  std::string h5;   // --h5 FILE: one self-contained HDF5 file (snapshots and checkpoint copied in)
   bool quiet = false;
 };
 int export_command(const ExportOptions& options);

@@ -17,7 +17,8 @@ namespace flumelab {
 
 int run_command(const RunOptions& options) {
   // Before anything starts OpenMP's threads, so they inherit the blocked signals.
-  StopSignals signals;
+  RunControl control;
+  StopSignals signals(control);
   const bool resume = !options.resume.empty();
   const std::string run_directory = resume ? options.resume : options.out;
   if (resume == !options.preset.empty() || (!resume && options.out.empty()) ||
@@ -61,7 +62,7 @@ int run_command(const RunOptions& options) {
   run_options.quiet = options.quiet;
   run_options.overwrite = options.overwrite;
   run_options.threads = threads;
-  run_options.stop = signals.flag();
+  run_options.control = &control;
   run_options.outputs = &outputs;
   if (resume && options.checkpoint_every_given) run_options.checkpoint_interval_s = options.checkpoint_every;
   CaseRunResult result;

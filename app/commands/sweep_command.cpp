@@ -91,7 +91,8 @@ void prepare_directory(const std::string& out, const SweepPlan& plan, const std:
   if (error) throw PresetError("--out " + out + ": cannot create the directory (" + error.message() + ")");
   std::ofstream file(out + "/sweep-cases.toml");
   file << plan_text(plan);
-  if (!file) throw std::runtime_error(out + "/sweep-cases.toml: cannot be written");
+  file.flush();
+  if (!file) throw std::runtime_error(out + "/sweep-cases.toml: cannot be written (a full disk?)");
 }
 
 // DIR/results.csv from the rows' CSV lines in case order, written aside and renamed over the old one.

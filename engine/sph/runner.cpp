@@ -40,6 +40,10 @@ RunSummary Runner::run() {
     for (auto* o : observers_) o->on_progress(info);
   };
   while (simulation_.time() < duration_ - tolerance) {
+    if (control_ && !control_->before_step()) {
+      summary.interrupted = true;
+      break;
+    }
     const Real next_output = std::min(duration_, (index + 1) * output_interval_);
     simulation_.step(next_output);
     if (simulation_.time() >= next_output - tolerance) {
@@ -49,10 +53,6 @@ RunSummary Runner::run() {
       ++summary.outputs;
     }
     progress(false);
-    if (stop_ && stop_->load() && simulation_.time() < duration_ - tolerance) {
-      summary.interrupted = true;
-      break;
-    }
   }
   progress(true);
   summary.last_output = index;

@@ -1,9 +1,9 @@
 // The one time loop: steps a simulation to its duration, hands every output time to observers
 // (probes, writers, renderers) and reports progress (simulated time, steps/s, ETA).
 #pragma once
+#include "engine/sph/run_control.hpp"
 #include "engine/sph/simulation.hpp"
 
-#include <atomic>
 #include <vector>
 
 namespace flumelab {
@@ -43,8 +43,9 @@ class Runner {
  public:
   Runner(Simulation& simulation, Real duration, Real output_interval, double progress_interval_seconds = 1.0);
   void add_observer(RunObserver& observer) { observers_.push_back(&observer); }
-  // Checked after every step: when it becomes true the run stops there (on_interrupt).
-  void set_stop_request(const std::atomic<bool>* stop) { stop_ = stop; }
+  // Asked before every step: pause, single steps and stop from another thread; a stop ends the run
+  // there (on_interrupt).
+  void set_control(RunControl* control) { control_ = control; }
   // Runs to the duration, from the simulation's time (a restored one continues after the last
   // output at or before it; output 0 is only made at t = 0). Throws SimulationFailure when a guard
   // trips (after telling observers).
@@ -56,7 +57,7 @@ class Runner {
   Real output_interval_;
   double progress_interval_;
   std::vector<RunObserver*> observers_;
-  const std::atomic<bool>* stop_ = nullptr;
+  RunControl* control_ = nullptr;
 };
 
 }  // namespace flumelab

@@ -327,6 +327,25 @@ TEST_CASE("run.h5 read with the HDF5 C API alone and with h5py", "[slow]") {
               static_cast<unsigned long long>(time.dims[0]), columns.size(),
               static_cast<unsigned long long>(position.dims[0]), checkpoint_time.values[0]);
 
+  // export --h5: the same data in one file, the links replaced by the objects themselves.
+  const fs::path packed = dir / "packed.h5";
+  REQUIRE(run("export " + out.string() + " --h5 " + packed.string() + " --quiet").code == 0);
+  REQUIRE(run("export " + out.string() + " --h5 " + packed.string() + " --quiet").code == 2);  // never over a file
+  fs::rename(out / "snapshots", dir / "snapshots-away");  // nothing may come from the run's own files now
+  const hid_t p = H5Fopen(packed.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(p >= 0);
+  H5L_info_t link;
+  REQUIRE(H5Lget_info(p, "/snapshots/00003", &link, H5P_DEFAULT) >= 0);
+  CHECK(link.type == H5L_TYPE_HARD);
+  const Dataset packed_position = read_dataset(p, "/snapshots/00003/position");
+  REQUIRE(packed_position.ok);
+  CHECK(packed_position.values == position.values);
+  CHECK(read_dataset(p, "/probes/wave_gauges/values").values == values.values);
+  CHECK(read_dataset(p, "/checkpoint/state/time").values == checkpoint_time.values);
+  H5Fclose(p);
+  fs::rename(dir / "snapshots-away", out / "snapshots");
+  std::printf("export --h5: %.2f MB in one file, snapshots and checkpoint copied in\n", fs::file_size(packed) / 1e6);
+
   if (std::system("/usr/bin/python3 -c 'import h5py' > /dev/null 2>&1") != 0) {
     WARN("python3-h5py is not installed: the h5py check did not run");
     return;
