@@ -14,20 +14,26 @@ using namespace flumelab;
 
 namespace {
 
-// A small water block on a bed (no walls at the sides: it spreads), enough to take steps.
-Simulation small_block() {
+// Still water in a small box (bed and side walls three layers thick): it takes steps and stays put.
+Simulation small_tank() {
   const Real dp = 0.02, rho0 = 1000.0, mass = rho0 * dp * dp;
   ParticleFields p;
-  for (int column = 0; column < 30; ++column)
-    for (int row = 0; row < 3; ++row)
-      p.add(Vec((column + 0.5) * dp, -(row + 0.5) * dp), Vec::Zero(), rho0, mass, ParticleKind::wall, 0, Vec(0.0, 1.0));
-  for (int column = 5; column < 15; ++column)
-    for (int row = 0; row < 10; ++row)
-      p.add(Vec((column + 0.5) * dp, (row + 0.5) * dp), Vec::Zero(), rho0, mass, ParticleKind::fluid, 0);
+  for (int column = -3; column < 23; ++column)
+    for (int row = -3; row < 14; ++row) {
+      const bool wall = column < 0 || column >= 20 || row < 0;
+      if (!wall && row >= 10) continue;
+      const Vec r((column + 0.5) * dp, (row + 0.5) * dp);
+      if (wall) {
+        const Vec normal = row < 0 && column >= 0 && column < 20 ? Vec(0.0, 1.0) : Vec(column < 0 ? 1.0 : -1.0, 0.0);
+        p.add(r, Vec::Zero(), rho0, mass, ParticleKind::wall, 0, normal);
+      } else {
+        p.add(r, Vec::Zero(), rho0, mass, ParticleKind::fluid, 0);
+      }
+    }
   SolverSettings settings;
   settings.sph.dp_m = dp;
   settings.reference_depth_m = 0.2;
-  return Simulation(settings, p, Vec(-0.2, -0.2), Vec(0.8, 0.6));
+  return Simulation(settings, p, Vec(-0.2, -0.2), Vec(0.6, 0.6));
 }
 
 struct Interrupts : RunObserver {
@@ -42,7 +48,7 @@ struct Interrupts : RunObserver {
 }  // namespace
 
 TEST_CASE("Pause then single-step then resume and stop the time loop from another thread", "[run-control]") {
-  Simulation simulation = small_block();
+  Simulation simulation = small_tank();
   RunControl control;
   control.pause();
   Runner runner(simulation, 10.0, 0.01);
@@ -50,7 +56,14 @@ TEST_CASE("Pause then single-step then resume and stop the time loop from anothe
   Interrupts seen;
   runner.add_observer(seen);
   RunSummary summary;
-  std::thread loop([&] { summary = runner.run(); });
+  std::string failure;
+  std::thread loop([&] {
+    try {
+      summary = runner.run();
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+  });
   auto wait = [] { std::this_thread::sleep_for(std::chrono::milliseconds(150)); };
   wait();
   CHECK(simulation.step_count() == 0);  // paused before the first step
@@ -72,6 +85,8 @@ TEST_CASE("Pause then single-step then resume and stop the time loop from anothe
   CHECK(simulation.step_count() == held);  // no step while paused
   control.request_stop();                  // a stop also ends a paused run
   loop.join();
+  INFO(failure);
+  REQUIRE(failure.empty());
   CHECK(summary.interrupted);
   CHECK(seen.interrupts == 1);
   CHECK(seen.finishes == 0);
