@@ -47,11 +47,12 @@ std::string case_directory(const std::string& out, const SweepCase& c) { return 
 std::string case_state(const std::string& out, const SweepCase& c) {
   const std::string directory = case_directory(out, c);
   if (!fs::exists(directory + "/preset.toml")) return "absent";
-  // Compared as configs, so a run written before a key was added to the table still counts.
+  // Compared as configs, so a run written before a key was added to the table still counts; the
+  // checkpoint interval changes when the state is saved, never the result, so it is not compared.
   try {
-    if (write_preset(parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml")) !=
-        write_preset(c.config))
-      return "foreign";
+    CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
+    ran.time.checkpoint_interval_s = c.config.time.checkpoint_interval_s;
+    if (write_preset(ran) != write_preset(c.config)) return "foreign";
   } catch (const PresetError&) {
     return "foreign";
   }

@@ -52,7 +52,7 @@ std::vector<std::vector<std::string>> without_wall_time(std::vector<std::vector<
 
 }  // namespace
 
-TEST_CASE("sweep: a grid two at a time, resumed, a killed case rerun, one results table", "[slow][sweep]") {
+TEST_CASE("sweep: a grid two at a time, resumed, a killed case continued from its checkpoint, one results table", "[slow][sweep]") {
   const fs::path out = scratch("sweep") / "tiny";
   const auto first = run("sweep " + tiny_sweep + " --out " + out.string() + " --jobs 2");
   INFO(first.output);
@@ -99,6 +99,19 @@ TEST_CASE("sweep: a grid two at a time, resumed, a killed case rerun, one result
   const auto resumed = run("sweep " + tiny_sweep + " --out " + out.string());
   CHECK(resumed.code == 0);
   CHECK(resumed.output.find("2 finished before, 1 to run") != std::string::npos);
+  CHECK(without_wall_time(table(out / "results.csv")) == without_wall_time(rows));
+  CHECK(read(out / "cases" / "case-0003" / "summary.json").find("\"resumed\": true") != std::string::npos);
+  // A case stopped in the middle (SIGTERM after 3 s: a checkpoint and "interrupted") continues from
+  // its checkpoint, not from t = 0, to the same row.
+  const fs::path case3 = out / "cases" / "case-0003";
+  const auto stopped = run("run " + (out / "cases" / "case-0003.toml").string() + " --out " + case3.string() +
+                               " --overwrite --quiet --threads 1 --checkpoint-every 0.2",
+                           "timeout --preserve-status -s TERM 3");
+  REQUIRE(stopped.code == 1);
+  REQUIRE(read(case3 / "status.json").find("\"interrupted\"") != std::string::npos);
+  const auto continued = run("sweep " + tiny_sweep + " --out " + out.string());
+  CHECK(continued.code == 0);
+  CHECK(read(case3 / "summary.json").find("\"resumed\": true") != std::string::npos);
   CHECK(without_wall_time(table(out / "results.csv")) == without_wall_time(rows));
   // Another wave height changes every case's preset: the directory holds another sweep's cases and is refused.
   const auto other = run("sweep " + tiny_sweep + " --out " + out.string() + " --set wavemaker.height_m=0.025");
