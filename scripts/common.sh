@@ -46,7 +46,7 @@ sanitized_fast_tests() {
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -ffp-contract=off" -DFLUMELAB_SANITIZE=ON
   cmake --build "$FLUMELAB_SANITIZE_BUILD" -j 2
   (cd "$FLUMELAB_SANITIZE_BUILD" &&
-    ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$FLUMELAB_ROOT/tests/sanitizer-suppressions/lsan.txt" \
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
     LSAN_OPTIONS="suppressions=$FLUMELAB_ROOT/tests/sanitizer-suppressions/lsan.txt" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
     ctest --output-on-failure -j 2 --timeout 1500 -L fast)
