@@ -16,18 +16,6 @@ namespace flumelab {
 
 namespace {
 
-Hdf5Element hdf5_element(StateElement element) {
-  switch (element) {
-    case StateElement::float64: return Hdf5Element::float64;
-    case StateElement::float32: return Hdf5Element::float32;
-    case StateElement::int16: return Hdf5Element::int16;
-    case StateElement::int32: return Hdf5Element::int32;
-    case StateElement::int64: return Hdf5Element::int64;
-    case StateElement::uint8: return Hdf5Element::uint8;
-  }
-  return Hdf5Element::float64;
-}
-
 const char* element_name(StateElement element) {
   switch (element) {
     case StateElement::float64: return "float64";
@@ -89,6 +77,18 @@ void sync_path(const std::string& path, int flags) {
 }
 
 }  // namespace
+
+Hdf5Element hdf5_element(StateElement element) {
+  switch (element) {
+    case StateElement::float64: return Hdf5Element::float64;
+    case StateElement::float32: return Hdf5Element::float32;
+    case StateElement::int16: return Hdf5Element::int16;
+    case StateElement::int32: return Hdf5Element::int32;
+    case StateElement::int64: return Hdf5Element::int64;
+    case StateElement::uint8: return Hdf5Element::uint8;
+  }
+  return Hdf5Element::float64;
+}
 
 void commit_file(const std::string& temporary, const std::string& path) {
   sync_path(temporary, O_RDONLY);

@@ -2,7 +2,10 @@
 // aside, flushed to disk and renamed over the previous one, so a kill at any moment leaves either
 // the old or the new checkpoint whole. run.h5 links /checkpoint to it.
 #pragma once
+#include "app/case/hdf5_file.hpp"
+
 #include "engine/sph/simulation.hpp"
+#include "engine/sph/state_archive.hpp"
 
 #include <cstdint>
 #include <string>
@@ -24,6 +27,9 @@ std::uintmax_t write_checkpoint(const std::string& path, const Simulation& simul
 CheckpointInfo read_checkpoint_info(const std::string& path);
 // Loads the state into a simulation built from the same case (StateMismatch when it is another).
 void read_checkpoint(const std::string& path, Simulation& simulation);
+
+// The HDF5 element type of an engine state element (checkpoints and snapshots).
+Hdf5Element hdf5_element(StateElement element);
 
 // Makes a finished write durable: fsync of the file, then rename over `path` and fsync of its folder.
 void commit_file(const std::string& temporary, const std::string& path);

@@ -40,18 +40,6 @@ std::string snapshot_name(int index) {
   return name;
 }
 
-Hdf5Element element_of(StateElement e) {
-  switch (e) {
-    case StateElement::float64: return Hdf5Element::float64;
-    case StateElement::float32: return Hdf5Element::float32;
-    case StateElement::int16: return Hdf5Element::int16;
-    case StateElement::int32: return Hdf5Element::int32;
-    case StateElement::int64: return Hdf5Element::int64;
-    case StateElement::uint8: return Hdf5Element::uint8;
-  }
-  return Hdf5Element::float64;
-}
-
 // XDMF's name and precision of an element type.
 std::pair<const char*, int> xdmf_number(Hdf5Element e) {
   switch (e) {
@@ -71,7 +59,7 @@ void for_each_snapshot_field(const ParticleFields& fields, Visit&& visit) {
   fields.for_each_field([&](const FieldDescriptor& d, const auto& array) {
     if (d.role == FieldRole::scratch) return;
     using Value = typename std::decay_t<decltype(array)>::value_type;
-    visit(d, element_of(StateTraits<Value>::element), StateTraits<Value>::components,
+    visit(d, hdf5_element(StateTraits<Value>::element), StateTraits<Value>::components,
           static_cast<const void*>(array.data()), array.size());
   });
 }
@@ -183,8 +171,7 @@ void RunFileWriter::write_file(const std::string& path) const {
   file.set_attribute("/meta", "sound_speed_m_s", flume_.simulation().sound_speed());
   file.set_attribute("/meta", "particles", static_cast<double>(flume_.simulation().particles().size()));
   file.set_attribute("/meta", "fluid_particles", static_cast<double>(flume_.simulation().fluid_count()));
-  if (const PistonWavemaker* paddle = flume_.wavemaker()) {
-    (void)paddle;
+  if (flume_.wavemaker()) {
     const LinearWave wave = piston_settings(config).wave;
     file.make_group("/meta/linear_theory");
     const std::string g = "/meta/linear_theory";
@@ -235,10 +222,8 @@ void RunFileWriter::write_file(const std::string& path) const {
   file.write_doubles("/snapshot_times", times);
   file.set_attribute("/snapshot_times", "unit", "s");
   if (checkpoint_linked_) file.external_link("/checkpoint", "checkpoint.h5", "/checkpoint");
-  // /analysis is written by `flumelab analyze`, which keeps it when the run file is rewritten.
-  const std::string previous = (fs::path(run_directory_) / "run.h5").string();
+  // /analysis is added by `flumelab analyze` once the run is finished.
   file.close();
-  (void)previous;
 }
 
 void RunFileWriter::write_xdmf(const std::string& path) const {
@@ -315,23 +300,11 @@ void RunFileWriter::resume(std::size_t rows, int last_snapshot) {
   if (file.exists("/probes"))
     for (const std::string& kind : file.members("/probes")) keep("/probes/" + kind);
   keep("/energy");
-  if (file.exists("/snapshot_times")) {
-    const std::vector<double> times = file.read_doubles("/snapshot_times");
-    std::vector<std::string> names = file.exists("/snapshots") ? std::vector<std::string>() : std::vector<std::string>();
-    // The links are named by index in order; their times are /snapshot_times.
-    const std::vector<std::string> links = [&] {
-      try {
-        return file.members("/snapshots");
-      } catch (const Hdf5Error&) {
-        return std::vector<std::string>();
-      }
-    }();
-    for (std::size_t k = 0; k < links.size() && k < times.size(); ++k) {
-      const int index = std::stoi(links[k]);
-      if (index > last_snapshot) continue;
-      snapshots_.push_back({index, times[k], flume_.simulation().particles().size()});
+  for (RunSnapshotEntry entry : RunReader(run_directory_).snapshots())
+    if (entry.index <= last_snapshot) {
+      entry.particles = flume_.simulation().particles().size();
+      snapshots_.push_back(entry);
     }
-  }
   checkpoint_linked_ = fs::exists(fs::path(run_directory_) / "checkpoint.h5");
 }
 

@@ -221,32 +221,39 @@ double PistonWavemaker::largest_excursion() const {
 
 namespace flumelab {
 
+namespace {
+
+// A sample list in an archive: `stride` numbers per sample, one after another.
+std::vector<double> read_samples(const StateReader& archive, const std::string& name, std::size_t stride,
+                                 const char* what) {
+  std::vector<double> flat;
+  archive.read_array(name, flat);
+  if (flat.size() % stride != 0) throw StateMismatch(name + ": not a list of " + what + " samples");
+  return flat;
+}
+
+}  // namespace
+
 void RunningMean::save_state(StateWriter& archive, const std::string& name) const {
   std::vector<double> flat;
-  flat.reserve(3 * samples_.size());
   for (const Sample& s : samples_) flat.insert(flat.end(), {s.time, s.value, s.integral});
   archive.write_array(name, flat);
 }
 
 void RunningMean::load_state(const StateReader& archive, const std::string& name) {
-  std::vector<double> flat;
-  archive.read_array(name, flat);
-  if (flat.size() % 3 != 0) throw StateMismatch(name + ": not a list of (time, value, integral) samples");
+  const std::vector<double> flat = read_samples(archive, name, 3, "(time, value, integral)");
   samples_.clear();
   for (std::size_t k = 0; k < flat.size(); k += 3) samples_.push_back({flat[k], flat[k + 1], flat[k + 2]});
 }
 
 void DelayLine::save_state(StateWriter& archive, const std::string& name) const {
   std::vector<double> flat;
-  flat.reserve(2 * samples_.size());
   for (const auto& [time, value] : samples_) flat.insert(flat.end(), {time, value});
   archive.write_array(name, flat);
 }
 
 void DelayLine::load_state(const StateReader& archive, const std::string& name) {
-  std::vector<double> flat;
-  archive.read_array(name, flat);
-  if (flat.size() % 2 != 0) throw StateMismatch(name + ": not a list of (time, value) samples");
+  const std::vector<double> flat = read_samples(archive, name, 2, "(time, value)");
   samples_.clear();
   for (std::size_t k = 0; k < flat.size(); k += 2) samples_.emplace_back(flat[k], flat[k + 1]);
 }

@@ -36,6 +36,9 @@ inline Result run(const std::string& arguments, const std::string& prefix = "") 
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 
+// The tiny perforated caisson of the CLI tests (seconds per run).
+inline const std::string tiny_preset = std::string(FLUMELAB_SOURCE_DIR) + "/tests/data/tiny-perforated-caisson.toml";
+
 inline std::string read(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream text;

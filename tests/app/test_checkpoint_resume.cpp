@@ -24,7 +24,7 @@ using flumelab::testing::scratch;
 
 namespace {
 
-const std::string tiny = std::string(FLUMELAB_SOURCE_DIR) + "/tests/data/tiny-perforated-caisson.toml";
+const std::string& tiny = flumelab::testing::tiny_preset;
 
 // Starts the executable with `arguments`, its output in `log`.
 pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {

@@ -24,7 +24,7 @@ using flumelab::testing::scratch;
 
 namespace {
 
-const std::string tiny = std::string(FLUMELAB_SOURCE_DIR) + "/tests/data/tiny-perforated-caisson.toml";
+const std::string& tiny = flumelab::testing::tiny_preset;
 
 std::size_t count_files(const fs::path& folder, const std::string& prefix) {
   std::size_t n = 0;

@@ -18,7 +18,7 @@ using flumelab::testing::scratch;
 namespace {
 
 const fs::path corpus = fs::path(FLUMELAB_SOURCE_DIR) / "tests" / "data" / "malformed";
-const std::string tiny = std::string(FLUMELAB_SOURCE_DIR) + "/tests/data/tiny-perforated-caisson.toml";
+const std::string& tiny = flumelab::testing::tiny_preset;
 
 void require_clean_refusal(const flumelab::testing::Result& result) {
   INFO(result.output);
