@@ -163,6 +163,12 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--width", plot.width, "chart width in pixels")->check(CLI::Range(64, 8192));
   plot_cmd->add_option("--height", plot.height, "chart height in pixels")->check(CLI::Range(64, 8192));
 
+  auto* gui_cmd = app.add_subcommand(
+      "gui", "the Dear ImGui front end: watch and steer a flume live (flumelab gui --help for its options)");
+  gui_cmd->prefix_command();
+  gui_cmd->set_help_flag();  // --help goes on to flumelab-gui
+  gui_cmd->allow_extras();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -196,6 +202,7 @@ int main(int argc, char** argv) {
     if (*render_cmd) return flumelab::render_command(render);
     if (*plot_cmd) return flumelab::plot_command(plot);
     if (*geometry_cmd) return flumelab::geometry_command(geometry);
+    if (*gui_cmd) return flumelab::gui_command(gui_cmd->remaining());
   } catch (const std::exception& e) {
     std::cerr << "flumelab: " << e.what() << "\n";
     return 1;

@@ -31,8 +31,9 @@ set(FLUMELAB_RENDER_VTK_MODULES
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::ViewsContext2D
   VTK::FiltersPoints VTK::IOImage VTK::IOXML)
 
-add_library(flumelab_render STATIC
-  osmesa_context.cpp
+# The renderers on any RenderSurface (no context of their own, no OSMesa): the GUI links this.
+add_library(flumelab_render_core STATIC
+  render_surface.cpp
   rgb_image.cpp
   colormaps.cpp
   field_snapshot.cpp
@@ -43,19 +44,32 @@ add_library(flumelab_render STATIC
   pressure_frame.cpp
   velocity_frame.cpp
   field_renderer.cpp
-  chart_plot.cpp
   vtu_writer.cpp
+)
+target_include_directories(flumelab_render_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(flumelab_render_core
+  PUBLIC Eigen3::Eigen ${FLUMELAB_RENDER_VTK_MODULES}
+  PRIVATE PNG::PNG Threads::Threads)
+target_compile_options(flumelab_render_core PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS flumelab_render_core MODULES ${FLUMELAB_RENDER_VTK_MODULES})
+
+# Headless rendering: the OSMesa context, the FieldRenderer that owns one, and the charts.
+add_library(flumelab_render STATIC
+  osmesa_context.cpp
+  offscreen_field_renderer.cpp
+  chart_plot.cpp
 )
 target_include_directories(flumelab_render PUBLIC ${CMAKE_SOURCE_DIR})
 # OSMesa comes first on the link line so that libOSMesa is a direct dependency of the executable
 # ahead of libGL / libOpenGL (which VTK pulls in): the plain gl* entry points VTK calls then bind
 # to OSMesa. OffscreenContext checks this at run time.
 target_link_libraries(flumelab_render
-  PUBLIC PkgConfig::OSMESA Eigen3::Eigen ${FLUMELAB_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
+  PUBLIC PkgConfig::OSMESA flumelab_render_core Eigen3::Eigen ${FLUMELAB_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
   PRIVATE PNG::PNG Threads::Threads)
 # The glXGetProcAddressARB shim (osmesa_context.cpp) must be in the executable's dynamic symbol
 # table so that libGLEW binds to it instead of libGLX's: force it into the link and export just
-# that one symbol from whatever executable links this library (no ENABLE_EXPORTS needed).
+# that one symbol from whatever executable links this library (no ENABLE_EXPORTS needed). A
+# program with a real GL context (the GUI) must not link this library.
 target_link_options(flumelab_render INTERFACE
   "LINKER:--undefined=glXGetProcAddressARB"
   "LINKER:--export-dynamic-symbol=glXGetProcAddressARB")

@@ -2,7 +2,6 @@
 #include "render/field_renderer.hpp"
 
 #include "render/colormaps.hpp"
-#include "render/osmesa_context.hpp"
 #include "render/pressure_frame.hpp"
 #include "render/scene_parts.hpp"
 #include "render/velocity_frame.hpp"
@@ -92,7 +91,8 @@ struct FieldRenderer::Pipeline {
   FrameOptions options;
   Colormap colormap;
   Colormap wave_colormap;
-  OffscreenContext context;  // before the VTK scene, so that it is destroyed after it
+  std::unique_ptr<RenderSurface> owned_surface;  // before the VTK scene, so that it is destroyed after it
+  RenderSurface& surface;
   vtkSmartPointer<vtkRenderer> title_renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkTextActor> title_text = make_text(20, true);
   PressurePanel pressure_alone;    // FrameStyle::pressure
@@ -110,20 +110,39 @@ struct FieldRenderer::Pipeline {
   std::array<double, 2> wave_range = {-1.0, 1.0};
   const VelocityPanel* last_velocity = &velocity_alone;
 
-  explicit Pipeline(const FrameOptions& frame_options)
+  Pipeline(const FrameOptions& frame_options, std::unique_ptr<RenderSurface> owned, RenderSurface& target)
       : options(frame_options),
         colormap(frame_options.colormap),
         wave_colormap(frame_options.wave_pressure_colormap),
-        context(frame_options.width, frame_options.height) {
+        owned_surface(std::move(owned)),
+        surface(target) {
+    surface.resize(options.width, options.height);
     title_renderer->SetBackground(1.0, 1.0, 1.0);
     title_renderer->AddActor2D(title_text);
-    vtkRenderWindow* window = context.window();
+    vtkRenderWindow* window = surface.window();
     window->AddRenderer(title_renderer);
     for (vtkRenderer* renderer : {pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
                                   velocity_beside.renderer(), wave_alone.renderer()}) {
       renderer->DrawOff();
       window->AddRenderer(renderer);
     }
+  }
+
+  // A borrowed surface outlives this pipeline: its window lets go of the renderers (releasing
+  // their graphics resources while the context is current).
+  ~Pipeline() {
+    if (owned_surface) return;
+    vtkRenderWindow* window = surface.window();
+    window->MakeCurrent();
+    for (vtkRenderer* renderer : renderers()) {
+      renderer->ReleaseGraphicsResources(window);
+      window->RemoveRenderer(renderer);
+    }
+  }
+
+  std::array<vtkRenderer*, 6> renderers() {
+    return {title_renderer.Get(), pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
+            velocity_beside.renderer(), wave_alone.renderer()};
   }
 
   void show(FrameStyle style) {
@@ -179,7 +198,13 @@ struct FieldRenderer::Pipeline {
   }
 };
 
-FieldRenderer::FieldRenderer(const FrameOptions& options) : pipeline_(std::make_unique<Pipeline>(options)) {}
+FieldRenderer::FieldRenderer(const FrameOptions& options, RenderSurface& surface)
+    : pipeline_(std::make_unique<Pipeline>(options, nullptr, surface)) {}
+
+FieldRenderer::FieldRenderer(const FrameOptions& options, std::unique_ptr<RenderSurface> surface) {
+  RenderSurface& target = *surface;
+  pipeline_ = std::make_unique<Pipeline>(options, std::move(surface), target);
+}
 
 FieldRenderer::~FieldRenderer() = default;
 
@@ -223,12 +248,12 @@ RgbaBuffer FieldRenderer::render_in_place(const FieldView& view, FrameStyle styl
     velocity->update(frame);
     p.last_velocity = velocity;
   }
-  p.context.render();
-  const RgbaBuffer picture = p.context.frame();
+  p.surface.render();
+  const RgbaBuffer picture = p.surface.frame();
   // The particles go under what VTK drew (see DiscImage).
   for (const DiscImage* image : {pressure ? pressure->particle_image() : nullptr,
                                  velocity ? velocity->particle_image() : nullptr}) {
-    if (image) image->lay_under(p.context.writable_pixels(), picture.width, picture.height);
+    if (image) image->lay_under(p.surface.writable_pixels(), picture.width, picture.height);
   }
   return picture;
 }
@@ -248,9 +273,5 @@ std::array<double, 2> FieldRenderer::speed_range() const { return pipeline_->spe
 std::array<double, 2> FieldRenderer::wave_pressure_range() const { return pipeline_->wave_range; }
 double FieldRenderer::reference_speed() const { return pipeline_->last_velocity->reference_speed(); }
 
-void write_field_png(const FieldView& view, FrameStyle style, const std::string& path, const FrameOptions& options) {
-  FieldRenderer renderer(options);
-  renderer.write_png(view, style, path);
-}
 
 }  // namespace flumelab

@@ -3,6 +3,7 @@
 
 #include "render/field_snapshot.hpp"
 #include "render/frame_layout.hpp"
+#include "render/render_surface.hpp"
 #include "render/rgb_image.hpp"
 
 #include <array>
@@ -57,11 +58,20 @@ struct FrameOptions {
   double reference_speed = 0.0;          // m/s of the reference arrow (0: a round number near the range top)
 };
 
-// Draws frames off screen (OSMesa, no display). Keep one renderer for a run: the VTK pipeline,
-// the compiled shaders and the fixed colour ranges are reused from frame to frame.
+// Draws frames on a RenderSurface. Keep one renderer for a run: the VTK pipeline, the compiled
+// shaders and the fixed colour ranges are reused from frame to frame.
 class FieldRenderer {
  public:
+  // Off screen through OSMesa, no display: an OffscreenContext of the options' size, owned by the
+  // renderer. Defined in the headless library flumelab_render (offscreen_field_renderer.cpp),
+  // so a program that does not link it (the GUI) cannot create one by accident.
   explicit FieldRenderer(const FrameOptions& options = {});
+  // On a surface the caller keeps (current on the calling thread while the renderer draws, and
+  // alive until the renderer is gone); the surface is resized to the options' size. The renderer
+  // takes its VTK renderers off the surface's window when it is destroyed.
+  FieldRenderer(const FrameOptions& options, RenderSurface& surface);
+  // On a surface the renderer owns.
+  FieldRenderer(const FrameOptions& options, std::unique_ptr<RenderSurface> surface);
   ~FieldRenderer();
   FieldRenderer(const FieldRenderer&) = delete;
   FieldRenderer& operator=(const FieldRenderer&) = delete;
@@ -91,7 +101,7 @@ class FieldRenderer {
 // still-water level (NaN).
 double wave_pressure(const FieldView& view, std::size_t i, double reference_density, double gravity);
 
-// One-off convenience: a renderer for a single picture.
+// One-off convenience: a headless renderer for a single picture (flumelab_render).
 void write_field_png(const FieldView& view, FrameStyle style, const std::string& path,
                      const FrameOptions& options = {});
 

@@ -12,8 +12,6 @@
 #include <dlfcn.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
-#include <vtkOpenGLFramebufferObject.h>
-#include <vtkOpenGLState.h>
 #include <vtkObjectFactory.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
@@ -219,21 +217,10 @@ void OffscreenContext::render() {
   state_->window->Render();
 }
 
-// VTK renders into its own framebuffer object and, at the end of each frame, resolves it into its
-// display framebuffer. The window is set not to blit that on to the default framebuffer (a
-// full-picture textured draw in llvmpipe); the picture is read from the display framebuffer
-// straight into a buffer kept for the whole run (glReadPixels into a fresh array each frame, as
-// vtkRenderWindow::GetPixelData does, took about 16 ms of a 1280 x 720 frame, mostly page faults).
 RgbaBuffer OffscreenContext::frame() const {
   OsmesaRenderWindow* window = state_->window;
   window->MakeCurrent();
-  vtkOpenGLState* gl = window->GetState();
-  gl->PushReadFramebufferBinding();
-  window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
-  window->GetDisplayFramebuffer()->ActivateReadBuffer(0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, state_->width, state_->height, GL_RGBA, GL_UNSIGNED_BYTE, state_->picture.data());
-  gl->PopReadFramebufferBinding();
+  read_display_framebuffer(window, state_->width, state_->height, state_->picture.data());
   return {state_->picture.data(), state_->width, state_->height};
 }
 

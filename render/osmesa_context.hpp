@@ -1,6 +1,7 @@
 // Headless OpenGL through OSMesa: a VTK render window on a client-memory buffer, no X display needed.
 #pragma once
 
+#include "render/render_surface.hpp"
 #include "render/rgb_image.hpp"
 
 #include <cstdint>
@@ -19,28 +20,28 @@ namespace flumelab {
 // does not. The executable must link flumelab_render (which exports the glXGetProcAddressARB shim
 // and puts libOSMesa ahead of libGL); the constructor throws std::runtime_error if the process was
 // linked so that GLEW or the gl* entry points would not reach OSMesa.
-class OffscreenContext {
+class OffscreenContext : public RenderSurface {
  public:
   OffscreenContext(int width, int height);
-  ~OffscreenContext();
+  ~OffscreenContext() override;
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   // The VTK window (a vtkGenericOpenGLRenderWindow); add renderers or set it on a vtkContextView.
-  vtkRenderWindow* window() const;
+  vtkRenderWindow* window() const override;
 
-  int width() const;
-  int height() const;
-  void resize(int width, int height);
+  int width() const override;
+  int height() const override;
+  void resize(int width, int height) override;
 
   // Makes the context current and renders every renderer of window().
-  void render();
+  void render() override;
 
   // The last rendered frame (rows bottom-up, RGBA), read from VTK's display framebuffer into a
   // buffer the context keeps; valid until the next frame(), render() or resize().
-  RgbaBuffer frame() const;
+  RgbaBuffer frame() const override;
   // The same buffer for writing (compositing into a finished frame, after frame()).
-  std::uint8_t* writable_pixels();
+  std::uint8_t* writable_pixels() override;
   // The last rendered frame as an RGB picture (a copy of frame()).
   RgbImage capture() const;
   // The last rendered frame read back through VTK's own vtkRenderWindow::GetPixelData; slower

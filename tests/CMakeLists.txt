@@ -29,3 +29,9 @@ flumelab_test_program(flumelab_case_tests case flumelab_validation flumelab_case
 flumelab_test_program(flumelab_app_tests app flumelab_commands)
 add_dependencies(flumelab_app_tests flumelab)
 add_dependencies(flumelab_case_tests flumelab)
+# The GUI (built when GLFW and Dear ImGui are there): its worker-thread run without a display, and
+# the window itself in a virtual display (xvfb-run, Debian xvfb).
+if(TARGET flumelab-gui)
+  flumelab_test_program(flumelab_gui_tests gui flumelab_live flumelab_render_core)
+  add_dependencies(flumelab_gui_tests flumelab flumelab-gui)
+endif()

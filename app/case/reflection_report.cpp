@@ -54,12 +54,11 @@ std::vector<double> paddle_reflected_heights(const std::string& run_directory, c
 
 }  // namespace
 
-ReflectionReport analyze_reflection(const std::string& run_directory, const CaseConfig& config,
-                                    const std::vector<std::string>& gauges, double window_start, double window_end,
-                                    int periods_per_window) {
+ReflectionReport separate_gauge_series(const ProbeSeries& series, const CaseConfig& config,
+                                       const std::vector<std::string>& gauges, double window_start, double window_end,
+                                       const std::string& source) {
   if (config.wavemaker.type != WavemakerType::piston)
     throw std::runtime_error("the run has no wavemaker: reflection analysis needs wavemaker.period_s");
-  const ProbeSeries series = read_run_probes(run_directory, "wave_gauges");
   const FlumeLayout layout = flume_layout(config);
   ReflectionReport report;
   std::vector<GaugeRecord> records;
@@ -70,7 +69,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     for (const auto& probe : config.probes)
       if (probe.name == name) x = probe_x(probe, layout, &problem);
     if (!column || !std::isfinite(x))
-      throw std::runtime_error("gauge '" + name + "' is not in " + run_directory + "/probes/wave_gauges.csv");
+      throw std::runtime_error("gauge '" + name + "' is not in " + source);
     GaugeRecord record{x, *column};
     for (double& v : record.elevation)
       if (!std::isfinite(v)) v = 0.0;  // a dry instant counts as still water
@@ -78,8 +77,9 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     report.gauges.push_back(name);
     report.gauge_x.push_back(x);
   }
+  if (series.columns.empty() || series.columns[0].size() < 3)
+    throw std::runtime_error(source + ": the probe series is too short");
   const std::vector<double>& time = series.columns.at(0);
-  if (time.size() < 3) throw std::runtime_error(run_directory + ": the probe series is too short");
   ReflectionSettings settings;
   settings.period = config.wavemaker.period_s;
   settings.depth = config.water.depth_m;
@@ -109,6 +109,21 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
     report.three_gauge = mansard_funke_three_gauge(records[0], records[1], records[2], settings);
     report.has_three_gauge = true;
   }
+  report.settings = settings;
+  report.records = records;
+  return report;
+}
+
+ReflectionReport analyze_reflection(const std::string& run_directory, const CaseConfig& config,
+                                    const std::vector<std::string>& gauges, double window_start, double window_end,
+                                    int periods_per_window) {
+  const ProbeSeries series = read_run_probes(run_directory, "wave_gauges");
+  ReflectionReport report = separate_gauge_series(series, config, gauges, window_start, window_end,
+                                                  run_directory + "/probes/wave_gauges.csv");
+  const FlumeLayout layout = flume_layout(config);
+  const std::vector<GaugeRecord>& records = report.records;
+  const ReflectionSettings& settings = report.settings;
+  const std::vector<double>& time = series.columns.at(0);
   // The pressure probes on the faces, and the model at their heights.
   std::vector<const ProbeSpec*> on_faces;
   std::vector<std::string> face_names;
@@ -160,11 +175,16 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
   return report;
 }
 
-ReflectionReport analyze_run(const std::string& run_directory, int periods_per_window) {
-  const CaseConfig config = load_preset(run_directory + "/preset.toml");
+std::vector<std::string> analysis_gauges(const CaseConfig& config) {
   std::vector<std::string> gauges;
   for (const auto* g : {&config.analysis.gauge_1, &config.analysis.gauge_2, &config.analysis.gauge_3})
     if (!g->empty()) gauges.push_back(*g);
+  return gauges;
+}
+
+ReflectionReport analyze_run(const std::string& run_directory, int periods_per_window) {
+  const CaseConfig config = load_preset(run_directory + "/preset.toml");
+  const std::vector<std::string> gauges = analysis_gauges(config);
   if (gauges.size() < 2)
     throw PresetError(run_directory + "/preset.toml: keys 'analysis.gauge_1' and 'analysis.gauge_2' must name two "
                                       "wave gauges for the reflection analysis");

@@ -4,6 +4,7 @@
 #include "engine/analysis/reflection_analysis.hpp"
 #include "app/case/case_config.hpp"
 #include "app/case/design_model.hpp"
+#include "app/case/probe_series.hpp"
 
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct ReflectionReport {
   // else the preset's H).
   CaseDesignModel design_model;
   std::vector<WallPressureRow> wall_pressures;
+  // What the separation used: the settings (window as requested) and the gauges' records.
+  ReflectionSettings settings;
+  std::vector<GaugeRecord> records;
 };
 
 // The window used when the preset gives none: after the start ramp and the time the first
@@ -48,6 +52,17 @@ double automatic_window_start(const CaseConfig& config);
 ReflectionReport analyze_reflection(const std::string& run_directory, const CaseConfig& config,
                                     const std::vector<std::string>& gauges, double window_start, double window_end,
                                     int periods_per_window = 0);
+
+// Goda & Suzuki (and Mansard & Funke with a third gauge) on wave-gauge series in memory, e.g. the
+// GUI's running estimate while a run goes on: `series` holds time_s and <gauge>_eta_m columns as
+// probes/wave_gauges.csv does; window bounds <= 0 mean the automatic start and the series' end.
+// Throws std::runtime_error naming `source` when a gauge is missing or the window is too short.
+ReflectionReport separate_gauge_series(const ProbeSeries& series, const CaseConfig& config,
+                                       const std::vector<std::string>& gauges, double window_start, double window_end,
+                                       const std::string& source);
+
+// The preset's analysis gauges (analysis.gauge_1 .. gauge_3, those set).
+std::vector<std::string> analysis_gauges(const CaseConfig& config);
 
 // With the preset's analysis section; periods_per_window > 0 adds the time-resolved windows.
 ReflectionReport analyze_run(const std::string& run_directory, int periods_per_window = 0);

@@ -159,4 +159,7 @@ struct PlotSweepOptions {
 };
 int plot_sweep_command(const PlotSweepOptions& options);
 
+// `flumelab gui ARGS`: replaces this process by flumelab-gui ARGS (exit 2 when the build has none).
+int gui_command(const std::vector<std::string>& arguments);
+
 }  // namespace flumelab

@@ -52,6 +52,7 @@ RunSummary Runner::run() {
       for (auto* o : observers_) o->on_output(simulation_, index);
       ++summary.outputs;
     }
+    for (auto* o : observers_) o->on_step(simulation_);
     progress(false);
   }
   progress(true);

@@ -24,6 +24,10 @@ class RunObserver {
   // Called at t = 0 and at every output time, with derived state refreshed.
   virtual void on_output(const Simulation& /*simulation*/, int /*output_index*/) {}
   virtual void on_progress(const ProgressInfo& /*progress*/) {}
+  // Called after every step (after on_output when the step ended on an output time), with the
+  // state as the step left it (derived fields are refreshed only at outputs): for live views that
+  // copy the particles now and then. Must not change the simulation.
+  virtual void on_step(const Simulation& /*simulation*/) {}
   virtual void on_finish(const Simulation& /*simulation*/) {}
   // The run stopped between two steps because a stop was requested (a signal); `last_output` is the
   // index of the last output the observers saw.
