@@ -1,5 +1,6 @@
 // Named colour maps: viridis (matplotlib, CC0), jet (matplotlib), coolwarm (Moreland), greys.
 #include "render/colormaps.hpp"
+#include "render/colormap_names.hpp"
 
 #include <vtkColorTransferFunction.h>
 #include <vtkLookupTable.h>
@@ -164,7 +165,7 @@ std::vector<RgbColour> sample_map(const std::string& name) {
 
 Colormap::Colormap(const std::string& name) : name_(name), samples_(sample_map(name)) {}
 
-std::vector<std::string> Colormap::names() { return {"viridis", "jet", "coolwarm", "greys"}; }
+std::vector<std::string> Colormap::names() { return {colormap_names.begin(), colormap_names.end()}; }
 
 RgbColour Colormap::colour(double fraction) const {
   if (!(fraction > 0.0)) return samples_.front();  // also NaN

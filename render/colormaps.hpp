@@ -21,7 +21,7 @@ class Colormap {
   // Throws std::invalid_argument for a name not in names().
   explicit Colormap(const std::string& name);
 
-  static std::vector<std::string> names();  // "viridis", "jet", "coolwarm", "greys"
+  static std::vector<std::string> names();  // colormap_names (render/colormap_names.hpp)
 
   const std::string& name() const { return name_; }
 

@@ -1,9 +1,18 @@
 // The parameter table of flumelab presets and of their [[probe]] tables: each key declared once.
 #include "app/case/parameters.hpp"
 
+#include "render/colormap_names.hpp"
+
 namespace flumelab {
 
 namespace {
+
+// render's colour maps, by the one list of their names (a header without VTK).
+std::vector<std::pair<std::string, std::string>> colormap_choices() {
+  std::vector<std::pair<std::string, std::string>> choices;
+  for (const char* name : colormap_names) choices.emplace_back(name, name);
+  return choices;
+}
 
 template <class T>
 Parameter<T> number(std::string key, std::string label, std::string unit, Real lo, Real hi, std::string description,
@@ -326,8 +335,7 @@ std::vector<ParameterSpec> make_table() {
                  [](C& c) -> int& { return c.picture.width_px; }),
       integer<C>("picture.height_px", "Picture height", 64, 8192, "height of the rendered frames in pixels",
                  [](C& c) -> int& { return c.picture.height_px; }),
-      choice<C, std::string>("picture.colormap", "Colour map",
-                             {{"viridis", "viridis"}, {"jet", "jet"}, {"coolwarm", "coolwarm"}, {"greys", "greys"}},
+      choice<C, std::string>("picture.colormap", "Colour map", colormap_choices(),
                              "colour map of the pressure and speed fields",
                              [](C& c) -> std::string& { return c.picture.colormap; }),
       choice<C, ColourRangeMode>("picture.colour_range", "Colour range",

@@ -1,6 +1,7 @@
 // The Dear ImGui front end: window, run controls, parameter panels, live field, gauges and K_r.
 #include "app/gui/gui_app.hpp"
 
+#include "app/case/case_runner.hpp"
 #include "app/case/parameters.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/case/reflection_report.hpp"
@@ -111,8 +112,8 @@ class FieldTexture {
 class GuiSession {
  public:
   GuiSession(const GuiOptions& options, CaseConfig config, std::string preset_path)
-      : options_(options), preset_path_(std::move(preset_path)), running_config_(config), pending_(config),
-        view_config_(config) {
+      : options_(options), preset_path_(std::move(preset_path)), resume_directory_(options.resume),
+        running_config_(config), pending_(config), view_config_(config) {
     parse_frame_style(options.style, &settings_.style);
     start(options.paused);
   }
@@ -123,7 +124,10 @@ class GuiSession {
     shown_generation_ = 0;
     requested_generation_ = 0;
     reflection_text_.clear();
-    simulation_ = std::make_unique<LiveSimulation>(running_config_, solver_threads(), paused);
+    if (!resume_directory_.empty())
+      simulation_ = std::make_unique<LiveSimulation>(running_config_, resume_directory_, solver_threads(), paused);
+    else
+      simulation_ = std::make_unique<LiveSimulation>(running_config_, solver_threads(), paused);
   }
 
   // Once per interface frame, before the widgets: new pictures, the running K_r.
@@ -289,6 +293,7 @@ class GuiSession {
     const LiveStatus status = simulation_->status();
     ImGui::Text("%s", running_config_.case_info.name.c_str());
     ImGui::TextDisabled("%s", preset_path_.c_str());
+    if (!resume_directory_.empty()) ImGui::TextDisabled("from the checkpoint of %s", resume_directory_.c_str());
     ImGui::Separator();
     ImGui::Text("t = %.3f / %.3g s   (%s)", status.time, status.duration, live_phase_name(status.phase));
     ImGui::ProgressBar(status.duration > 0.0 ? static_cast<float>(status.time / status.duration) : 0.0f, ImVec2(-1, 0));
@@ -350,6 +355,7 @@ class GuiSession {
     const bool differs = write_preset(pending_) != write_preset(running_config_);
     ImGui::BeginDisabled(!problems.empty());
     if (ImGui::Button(differs ? "Apply and restart" : "Restart")) {
+      if (differs) resume_directory_.clear();  // another case starts at t = 0
       running_config_ = pending_;
       const PictureSection picture = view_config_.picture;
       view_config_ = pending_;
@@ -425,6 +431,7 @@ class GuiSession {
 
   GuiOptions options_;
   std::string preset_path_;
+  std::string resume_directory_;  // the run whose checkpoint Start, Reset and Restart go back to
   CaseConfig running_config_, pending_, view_config_;
   FieldViewSettings settings_, drawn_settings_;
   std::string drawn_view_preset_;
@@ -489,11 +496,20 @@ int run_gui(const GuiOptions& options) {
     std::cerr << "flumelab gui: --style " << options.style << ": expected pressure, velocity, panel or wave-pressure\n";
     return 2;
   }
-  const std::string preset =
+  std::string preset =
       options.preset.empty() ? presets_directory() + "/double-perforated-caisson.toml" : options.preset;
   CaseConfig config;
   try {
-    config = load_preset(preset, options.overrides);
+    if (!options.resume.empty()) {
+      if (!options.preset.empty() || !options.overrides.empty())
+        throw PresetError("flumelab gui: --resume RUN_DIR takes the run's own preset; give no preset and no --set");
+      config = resume_config(options.resume, options.duration_s);
+      preset = options.resume + "/preset.toml";
+    } else {
+      std::vector<std::string> overrides = options.overrides;
+      if (options.duration_s > 0.0) overrides.push_back("time.duration_s=" + format_number(options.duration_s));
+      config = load_preset(preset, overrides);
+    }
   } catch (const std::exception& error) {
     std::cerr << error.what() << "\n";
     return 2;
@@ -581,7 +597,7 @@ int run_gui(const GuiOptions& options) {
                     << "flumelab gui: " << session.reflection_estimate() << "\n";
           break;
         }
-        if (std::chrono::duration<double>(Clock::now() - started).count() > 600.0) {
+        if (!session.field_shown() && std::chrono::duration<double>(Clock::now() - started).count() > 600.0) {
           std::cerr << "flumelab gui: the field did not show within 600 s\n";
           exit_code = 1;
           break;

@@ -9,6 +9,8 @@ namespace flumelab {
 struct GuiOptions {
   std::string preset;                  // preset file (default: presets/double-perforated-caisson.toml)
   std::vector<std::string> overrides;  // --set KEY=VALUE
+  std::string resume;                  // a run directory: start from its checkpoint (read only)
+  double duration_s = -1.0;            // > 0: time.duration_s (for --resume: at or after the checkpoint)
   std::string out = "gui-output";      // folder of the saved pictures, states and presets
   int threads = 0;                     // solver threads (0: all cores but one for the interface)
   int width = 1600, height = 900;      // window size (pixels)

@@ -9,6 +9,10 @@ int main(int argc, char** argv) {
   flumelab::GuiOptions options;
   app.add_option("preset", options.preset, "preset file (default: presets/double-perforated-caisson.toml)");
   app.add_option("--set", options.overrides, "override a preset key: --set sph.dp_m=0.02 (repeatable)");
+  app.add_option("--resume", options.resume,
+                 "a run directory: start from its checkpoint, with its series so far (the run is only read)");
+  app.add_option("--duration", options.duration_s, "simulated time in seconds (overrides time.duration_s)")
+      ->check(CLI::Range(1e-6, 1e6));
   app.add_option("--out", options.out, "folder of the saved pictures, states and presets (default gui-output)");
   app.add_option("--threads", options.threads, "solver threads (default: all cores but one)")->check(CLI::Range(1, 1024));
   app.add_option("--width", options.width, "window width in pixels")->check(CLI::Range(640, 8192));

@@ -2,6 +2,8 @@
 #include "app/gui/live_simulation.hpp"
 
 #include "app/case/case_runner.hpp"
+#include "app/case/checkpoint_file.hpp"
+#include "app/case/run_file.hpp"
 #include "app/case/flume_case.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/visual/case_pictures.hpp"
@@ -32,6 +34,11 @@ class LiveSimulation::Tap : public RunObserver, public ProbeSeriesSink {
       : owner_(owner), title_(title), still_water_level_(still_water_level) {}
 
   void begin_table(const std::string& kind, const std::vector<ProbeColumn>& columns) override {
+    {
+      std::lock_guard<std::mutex> lock(owner_.mutex_);
+      for (const auto& table : owner_.tables_)
+        if (table.first == kind) return;  // prefilled from the run this one continues
+    }
     ProbeSeries series;
     series.names.push_back("time_s");
     for (const ProbeColumn& column : columns) series.names.push_back(column.name);
@@ -107,6 +114,15 @@ LiveSimulation::LiveSimulation(const CaseConfig& config, int threads, bool start
   worker_ = std::thread([this, threads] { work(threads); });
 }
 
+LiveSimulation::LiveSimulation(const CaseConfig& config, const std::string& run_directory, int threads,
+                               bool start_paused)
+    : config_(config), run_directory_(run_directory) {
+  status_.duration = config.time.duration_s;
+  status_.message = "loading the checkpoint of " + run_directory;
+  if (start_paused) control_.pause();
+  worker_ = std::thread([this, threads] { work(threads); });
+}
+
 LiveSimulation::~LiveSimulation() {
   control_.request_stop();
   if (worker_.joinable()) worker_.join();
@@ -122,6 +138,10 @@ void LiveSimulation::work(int threads) {
     check_config(config_, "the GUI's parameters");  // the problems a preset would report, all of them
     FlumeCase flume(config_);
     Simulation& simulation = flume.simulation();
+    if (!run_directory_.empty()) {
+      read_checkpoint(run_directory_ + "/checkpoint.h5", simulation);
+      prefill_probe_tables(simulation.time());
+    }
     Tap tap(*this, case_title(config_), still_water_line(config_));
     ProbeRecorder probes(flume, tap);
     Runner runner(simulation, config_.time.duration_s, config_.time.output_interval_s, 0.25);
@@ -146,6 +166,22 @@ void LiveSimulation::work(int threads) {
     std::lock_guard<std::mutex> lock(mutex_);
     status_.phase = LivePhase::failed;
     status_.message = error.what();
+  }
+}
+
+// The run's own series up to `time` (its last output at or before the checkpoint), so that the
+// charts and the running K_r see the whole record; later rows come from this run.
+void LiveSimulation::prefill_probe_tables(double time) {
+  for (const char* kind : {"wave_gauges", "pressure", "velocity", "wavemaker"}) {
+    if (!has_run_probes(run_directory_, kind)) continue;
+    ProbeSeries series = read_run_probes(run_directory_, kind);
+    if (series.columns.empty()) continue;
+    const std::vector<double>& times = series.columns[0];
+    std::size_t keep = 0;
+    while (keep < times.size() && times[keep] <= time + 1e-9) ++keep;
+    for (auto& column : series.columns) column.resize(std::min(column.size(), keep));
+    std::lock_guard<std::mutex> lock(mutex_);
+    tables_.emplace_back(kind, std::move(series));
   }
 }
 

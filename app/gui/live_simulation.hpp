@@ -38,6 +38,10 @@ struct LiveStatus {
 class LiveSimulation {
  public:
   LiveSimulation(const CaseConfig& config, int threads, bool start_paused = false);
+  // From a run's checkpoint (RUN_DIR/checkpoint.h5, the case its preset as run, `config` being
+  // resume_config(RUN_DIR)): the state as it was saved, the probe tables prefilled with the run's
+  // series up to the checkpoint's time. The run directory is only read.
+  LiveSimulation(const CaseConfig& config, const std::string& run_directory, int threads, bool start_paused = false);
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
@@ -67,8 +71,10 @@ class LiveSimulation {
  private:
   class Tap;
   void work(int threads);
+  void prefill_probe_tables(double time);
 
   CaseConfig config_;
+  std::string run_directory_;  // the run whose checkpoint the state starts from ("" for t = 0)
   RunControl control_;
   mutable std::mutex mutex_;
   LiveStatus status_;

@@ -40,6 +40,13 @@ RegionStatistics region(const RgbImage& image, int x0, int y0, int x1, int y1) {
   return s;
 }
 
+// The window under a virtual display. Under AddressSanitizer the window process is not checked for
+// leaks: Mesa's DRI driver is unloaded when the display closes, before LeakSanitizer reports, so
+// its one-time allocations show up from "<unknown module>" and no suppression can name them. The
+// GUI's own run (LiveSimulation) is leak-checked in test_live_simulation.cpp, in process.
+const std::string virtual_display =
+    "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" xvfb-run -a -s '-screen 0 1600x900x24'";
+
 }  // namespace
 
 TEST_CASE("flumelab gui in a virtual display shows the field and the panels and saves frame, state and preset", "[gui]") {
@@ -50,7 +57,7 @@ TEST_CASE("flumelab gui in a virtual display shows the field and the panels and 
   const auto result = testing::run(
       "gui " + testing::tiny_preset + " --threads 1 --frames 20 --wait-for 2.4 --out " + (dir / "out").string() +
           " --screenshot " + screenshot + " --save-png " + png + " --save-vtu " + vtu + " --save-preset " + preset,
-      "xvfb-run -a -s '-screen 0 1600x900x24'");
+      virtual_display);
   INFO(result.output);
   REQUIRE(result.code == 0);
   CHECK(result.output.find("frames after the field showed") != std::string::npos);
@@ -101,7 +108,7 @@ TEST_CASE("flumelab gui in a virtual display shows the field and the panels and 
   CHECK(rerun.code == 0);
   // The GUI does not overwrite a file.
   const auto again = testing::run("gui " + testing::tiny_preset + " --frames 1 --screenshot " + screenshot,
-                                  "xvfb-run -a -s '-screen 0 1600x900x24'");
+                                  virtual_display);
   CHECK(again.code == 2);
   CHECK(again.output.find("exists") != std::string::npos);
 }

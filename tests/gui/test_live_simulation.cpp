@@ -1,5 +1,6 @@
 // The GUI's worker-thread run (LiveSimulation) and its running K_r: the same bits as `flumelab
 // run`, with or without pauses and single steps; the separation of series held in memory.
+#include "app/case/case_runner.hpp"
 #include "app/case/flume_layout.hpp"
 #include "app/case/preset_file.hpp"
 #include "app/case/probe_series.hpp"
@@ -144,4 +145,28 @@ TEST_CASE("The running K_r separates series in memory: an incident and a reflect
   CHECK(report.two_gauge.reflection_coefficient == Approx(0.4).epsilon(1e-9));
   CHECK_THROWS_WITH(separate_gauge_series(series, config, {"A1", "B7"}, 0.8, 0.0, "synthetic gauges"),
                     Catch::Contains("gauge 'B7' is not in synthetic gauges"));
+}
+
+TEST_CASE("A live run opened from a run's checkpoint continues it to the bits of the uninterrupted run", "[gui]") {
+  const auto dir = testing::scratch("live_resume");
+  const std::string whole = (dir / "whole").string(), part = (dir / "part").string();
+  REQUIRE(testing::run("run " + testing::tiny_preset + " --out " + whole + " --duration 0.3 --threads 1 --quiet --no-vtu")
+              .code == 0);
+  REQUIRE(testing::run("run " + testing::tiny_preset + " --out " + part + " --duration 0.16 --threads 1 --quiet --no-vtu")
+              .code == 0);
+  const std::string status_before = testing::read(dir / "part" / "status.json");
+  LiveSimulation live(resume_config(part, 0.3), part, 1);
+  live.wait();
+  REQUIRE(live.status().phase == LivePhase::finished);
+  const ProbeSeries reference = read_run_probes(whole, "wave_gauges");
+  const ProbeSeries series = live.probe_series("wave_gauges");
+  REQUIRE(series.names == reference.names);
+  std::size_t different = 0;
+  for (std::size_t c = 0; c < series.columns.size(); ++c) {
+    REQUIRE(series.columns[c].size() == reference.columns[c].size());
+    for (std::size_t i = 0; i < series.columns[c].size(); ++i) different += series.columns[c][i] != reference.columns[c][i];
+  }
+  INFO(series.columns[0].size() << " rows, the first " << 1 + std::lround(0.16 / 0.02) << " from the run's own series");
+  CHECK(different == 0);
+  CHECK(testing::read(dir / "part" / "status.json") == status_before);  // the run directory is only read
 }
