@@ -153,6 +153,7 @@ class GuiSession {
       if (!picture.rgba.empty()) {
         texture.upload(picture);
         ++pictures_shown_;
+        picture_ms_.push_back(picture.milliseconds);
       }
       picture_ = std::move(picture);
     }
@@ -184,6 +185,16 @@ class GuiSession {
   }
 
   bool field_shown() const { return pictures_shown_ > 0; }
+  // "field pictures: 57 drawn, median 31 ms" (drawn on the drawing thread, shown as they came).
+  std::string picture_statistics() const {
+    if (picture_ms_.empty()) return "no field pictures";
+    std::vector<double> sorted = picture_ms_;
+    std::sort(sorted.begin(), sorted.end());
+    char text[120];
+    std::snprintf(text, sizeof text, "field pictures: %zu drawn, median %.0f ms (95 %% %.0f ms)", sorted.size(),
+                  sorted[sorted.size() / 2], sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)]);
+    return text;
+  }
   // The running K_r line as the window shows it, computed now.
   const std::string& reflection_estimate() {
     update_reflection();
@@ -439,6 +450,7 @@ class GuiSession {
   FieldPicture picture_;
   std::uint64_t shown_generation_ = 0, requested_generation_ = 0;
   int pictures_shown_ = 0;
+  std::vector<double> picture_ms_;  // drawing time of every picture shown
   std::string reflection_text_, message_;
   Clock::time_point last_reflection_{}, last_request_{};
 };
@@ -461,6 +473,18 @@ std::string frame_statistics(std::vector<double> work_ms, std::vector<double> sw
                 quantile(work_ms, 0.5), quantile(work_ms, 0.95), swap_ms.empty() ? 0.0 : quantile(swap_ms, 0.5),
                 swap_ms.empty() ? 0.0 : quantile(swap_ms, 0.95), 1000.0 * interval_ms.size() / total, interval_ms.size());
   return text;
+}
+
+// When the user last moved, clicked, scrolled or typed, and how many such events there were.
+struct InputClock {
+  Clock::time_point last = Clock::now();
+  unsigned long events = 0;
+};
+
+void touched(GLFWwindow* window) {
+  auto* input = static_cast<InputClock*>(glfwGetWindowUserPointer(window));
+  input->last = Clock::now();
+  ++input->events;
 }
 
 // The window's back buffer as a PNG (after ImGui has drawn, before the swap).
@@ -540,6 +564,15 @@ int run_gui(const GuiOptions& options) {
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (fs::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
   ImGui::StyleColorsLight();
+  // Input callbacks before ImGui's (which chains to them): when the user last did something.
+  InputClock input;
+  glfwSetWindowUserPointer(window, &input);
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { touched(w); });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { touched(w); });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { touched(w); });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { touched(w); });
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { touched(w); });
+  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { touched(w); });
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 150");
 
@@ -550,7 +583,8 @@ int run_gui(const GuiOptions& options) {
     GuiSession session(options, config, preset);
     int frames_after_field = 0;
     const auto started = Clock::now();
-    const auto frame_time = std::chrono::microseconds(16667);  // 60 frames per second at most
+    // options.fps while the user works the window (input in the last 2 s), options.idle_fps else:
+    // on a machine without a GPU every frame is rasterised on the cores the solver uses.
     auto next_frame = Clock::now();
     std::vector<double> work_ms, swap_ms, interval_ms;  // per frame: the interface's own work, the swap, frame to frame
     auto previous_frame = Clock::now();
@@ -592,7 +626,7 @@ int run_gui(const GuiOptions& options) {
             exit_code = 1;
           }
           std::cout << "flumelab gui: " << options.frames << " frames after the field showed, at t = " << status.time
-                    << " s; " << frame_statistics(work_ms, swap_ms, interval_ms)
+                    << " s; " << frame_statistics(work_ms, swap_ms, interval_ms) << "; " << session.picture_statistics()
                     << (options.screenshot.empty() ? "" : "; screenshot " + options.screenshot) << "\n"
                     << "flumelab gui: " << session.reflection_estimate() << "\n";
           break;
@@ -607,10 +641,16 @@ int run_gui(const GuiOptions& options) {
       const auto swap_start = Clock::now();
       glfwSwapBuffers(window);
       swap_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - swap_start).count());
-      next_frame += frame_time;
-      const auto now = Clock::now();
-      if (next_frame > now) std::this_thread::sleep_until(next_frame);
-      else next_frame = now;
+      const bool active = std::chrono::duration<double>(Clock::now() - input.last).count() < 2.0;
+      next_frame += std::chrono::microseconds(static_cast<long long>(1e6 / (active ? options.fps : options.idle_fps)));
+      auto now = Clock::now();
+      if (next_frame <= now) next_frame = now;
+      while (now < next_frame) {  // input wakes the loop at once
+        const auto before = input.events;
+        glfwWaitEventsTimeout(std::chrono::duration<double>(next_frame - now).count());
+        if (input.events != before) break;
+        now = Clock::now();
+      }
     }
   } catch (const std::exception& error) {
     std::cerr << "flumelab gui: " << error.what() << "\n";

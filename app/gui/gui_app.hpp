@@ -14,6 +14,8 @@ struct GuiOptions {
   std::string out = "gui-output";      // folder of the saved pictures, states and presets
   int threads = 0;                     // solver threads (0: all cores but one for the interface)
   int width = 1600, height = 900;      // window size (pixels)
+  double fps = 60.0;                   // frame rate while the user works the window
+  double idle_fps = 20.0;              // frame rate after 2 s without input (frees the cores for the solver)
   bool paused = false;                 // start paused
   std::string style = "pressure";      // field shown first (a frame style name)
   // Scripted use (tests, documentation): after the field has first been shown, run `frames`

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", options.threads, "solver threads (default: all cores but one)")->check(CLI::Range(1, 1024));
   app.add_option("--width", options.width, "window width in pixels")->check(CLI::Range(640, 8192));
   app.add_option("--height", options.height, "window height in pixels")->check(CLI::Range(480, 8192));
+  app.add_option("--fps", options.fps, "frame rate while you work the window (default 60)")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--idle-fps", options.idle_fps, "frame rate after 2 s without input (default 20)")
+      ->check(CLI::Range(1.0, 240.0));
   app.add_flag("--paused", options.paused, "start paused (Resume or Step to go on)");
   app.add_option("--style", options.style, "field shown first: pressure, velocity, panel, wave-pressure");
   app.add_option("--frames", options.frames,

@@ -155,6 +155,8 @@ void LiveSimulation::work(int threads) {
       status_.message.clear();
       status_.particles = simulation.particles().size();
       status_.fluid = simulation.fluid_count();
+      status_.time = simulation.time();  // a checkpoint's time and steps
+      status_.steps = simulation.step_count();
     }
     const RunSummary summary = runner.run();
     tap.copy(simulation);
