@@ -13,7 +13,7 @@ FLUMELAB_PACKAGES=(
   libopenmpi-dev openmpi-bin
   ffmpeg
   python3-h5py
-  xvfb xauth libgl1-mesa-dri libglx-mesa0
+  xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0
 )
 
 install_packages() {

@@ -135,8 +135,7 @@ class GuiSession {
     std::uint64_t generation = 0;
     const auto snapshot = simulation_->snapshot(&generation);
     const bool view_changed = settings_.style != drawn_settings_.style || settings_.width != drawn_settings_.width ||
-                              settings_.height != drawn_settings_.height ||
-                              write_preset(view_config_) != drawn_view_preset_;
+                              settings_.height != drawn_settings_.height || view_edited_;
     // At most 20 pictures a second, and no more often than three drawing times: the drawing
     // thread then takes at most a third of a core from the solver (llvmpipe draws on the CPU).
     const double since_request = std::chrono::duration<double>(Clock::now() - last_request_).count();
@@ -146,7 +145,7 @@ class GuiSession {
       view.request(view_config_, snapshot, settings_);
       requested_generation_ = generation;
       drawn_settings_ = settings_;
-      drawn_view_preset_ = write_preset(view_config_);
+      view_edited_ = false;
     }
     FieldPicture picture;
     if (view.newest(picture_.serial, picture)) {
@@ -164,7 +163,8 @@ class GuiSession {
     }
   }
 
-  void widgets(const FieldTexture& texture) {
+  void widgets(const FieldTexture& texture, const std::vector<std::pair<int, int>>& presses) {
+    presses_ = &presses;
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->WorkPos);
     ImGui::SetNextWindowSize(viewport->WorkSize);
@@ -315,33 +315,65 @@ class GuiSession {
     if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
     const bool over = status.phase == LivePhase::finished || status.phase == LivePhase::stopped ||
                       status.phase == LivePhase::failed;
+    // Buttons and their keys (Space: pause / resume, S: one step, R: reset), not while typing.
+    const bool space = pressed(GLFW_KEY_SPACE);
     if (over) {
-      if (ImGui::Button("Start again")) start(false);
+      if (ImGui::Button("Start again") || space) act("start again", [&] { start(false); });
     } else if (simulation_->paused()) {
-      if (ImGui::Button("Resume")) simulation_->resume();
-    } else if (ImGui::Button("Pause")) {
-      simulation_->pause();
+      if (ImGui::Button("Resume (Space)") || space) act("resume", [&] { simulation_->resume(); });
+    } else if (ImGui::Button("Pause (Space)") || space) {
+      act("pause", [&] { simulation_->pause(); });
     }
     ImGui::SameLine();
     ImGui::BeginDisabled(!simulation_->paused() || over);
-    if (ImGui::Button("Step")) simulation_->step_once();
+    if (ImGui::Button("Step (S)")) act("one step", [&] { simulation_->step_once(); });
+    if (simulation_->paused() && !over)
+      for (int k = pressed_count(GLFW_KEY_S); k > 0; --k) act("one step", [&] { simulation_->step_once(); });
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Reset")) start(true);
+    if (ImGui::Button("Reset (R)") || pressed(GLFW_KEY_R))
+      act("reset", [&] { start(true); });
     ImGui::SameLine();
     ImGui::BeginDisabled(over);
-    if (ImGui::Button("Stop")) simulation_->stop();
+    if (ImGui::Button("Stop")) act("stop", [&] { simulation_->stop(); });
     ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("Ctrl+Q quits");
+    // A pause takes effect between two steps: say where.
+    if (status.phase == LivePhase::paused && reported_phase_ != LivePhase::paused)
+      std::cout << "flumelab gui: paused at t = " << status.time << " s, step " << status.steps << std::endl;
+    reported_phase_ = status.phase;
+  }
+
+  // Presses of a key without modifiers since the last frame; none while a text field has the keyboard.
+  int pressed_count(int key) const {
+    if (!presses_ || ImGui::GetIO().WantTextInput) return 0;
+    int count = 0;
+    for (const auto& [k, mods] : *presses_) count += k == key && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT)) == 0;
+    return count;
+  }
+  bool pressed(int key) const { return pressed_count(key) > 0; }
+
+  // A control's action, logged on standard output with the run's time and step (for scripts and
+  // bug reports).
+  template <class Action>
+  void act(const char* what, Action action) {
+    const LiveStatus status = simulation_->status();
+    std::cout << "flumelab gui: " << what << " (t = " << status.time << " s, step " << status.steps << ")" << std::endl;
+    action();
   }
 
   void case_panel() {
     if (!ImGui::CollapsingHeader("Case", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    bool changed = false;
     if (ImGui::BeginCombo("preset", fs::path(preset_path_).filename().string().c_str())) {
       for (const std::string& file : preset_files()) {
         if (ImGui::Selectable(fs::path(file).filename().string().c_str(), file == preset_path_)) {
           try {
             pending_ = load_preset(file);
             preset_path_ = file;
+            new_preset_ = true;  // its own [picture] section comes with it
+            changed = true;
             message_ = "loaded " + file + ": Apply and restart runs it";
           } catch (const std::exception& error) {
             message_ = error.what();
@@ -351,34 +383,48 @@ class GuiSession {
       ImGui::EndCombo();
     }
     ImGui::PushItemWidth(150.0f);
-    parameter_widgets(main_panel_keys(), pending_);
+    changed |= parameter_widgets(main_panel_keys(), pending_);
     if (ImGui::TreeNode("All parameters")) {
-      all_parameter_widgets(pending_, {"picture"});
+      changed |= all_parameter_widgets(pending_, {"picture"});
       ImGui::TreePop();
     }
     ImGui::PopItemWidth();
-    const auto problems = validate_config(pending_);
-    for (const auto& problem : problems) {
+    if (changed || !pending_checked_) check_pending();
+    for (const auto& problem : pending_problems_) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.25f, 0.2f, 1.0f));
       ImGui::TextWrapped("%s: %s", problem.key.c_str(), problem.message.c_str());
       ImGui::PopStyleColor();
     }
-    const bool differs = write_preset(pending_) != write_preset(running_config_);
-    ImGui::BeginDisabled(!problems.empty());
-    if (ImGui::Button(differs ? "Apply and restart" : "Restart")) {
-      if (differs) resume_directory_.clear();  // another case starts at t = 0
+    ImGui::BeginDisabled(!pending_problems_.empty());
+    if (ImGui::Button(pending_differs_ ? "Apply and restart" : "Restart")) {
+      if (pending_differs_) resume_directory_.clear();  // another case starts at t = 0
       running_config_ = pending_;
-      const PictureSection picture = view_config_.picture;
+      const PictureSection picture = view_config_.picture;  // the view's live edits stay
       view_config_ = pending_;
-      view_config_.picture = picture;
+      if (!new_preset_) view_config_.picture = picture;
+      view_edited_ = true;
+      new_preset_ = false;
+      check_pending();
       start(false);
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!differs);
-    if (ImGui::Button("Revert")) pending_ = running_config_;
+    ImGui::BeginDisabled(!pending_differs_);
+    if (ImGui::Button("Revert")) {
+      pending_ = running_config_;
+      new_preset_ = false;
+      check_pending();
+    }
     ImGui::EndDisabled();
-    if (differs) ImGui::TextDisabled("edited: the run goes on with the applied values");
+    if (pending_differs_) ImGui::TextDisabled("edited: the run goes on with the applied values");
+  }
+
+  // The edited config's problems and whether it differs from the running one (only when edited:
+  // validate_config builds the structure on the particle lattice).
+  void check_pending() {
+    pending_problems_ = validate_config(pending_);
+    pending_differs_ = write_preset(pending_) != write_preset(running_config_);
+    pending_checked_ = true;
   }
 
   void save_panel() {
@@ -402,13 +448,15 @@ class GuiSession {
     ImGui::PopItemWidth();
     ImGui::SameLine();
     bool zoom = view_config_.picture.framing == PictureFraming::structure;
-    if (ImGui::Checkbox("zoom to the structure", &zoom))
+    if (ImGui::Checkbox("zoom to the structure", &zoom)) {
       view_config_.picture.framing = zoom ? PictureFraming::structure : PictureFraming::flume;
+      view_edited_ = true;
+    }
     ImGui::SameLine();
     ImGui::Text("colours %.3g .. %.3g", picture_.range[0], picture_.range[1]);
     if (ImGui::TreeNode("Picture")) {
       ImGui::PushItemWidth(160.0f);
-      parameter_widgets(view_panel_keys(), view_config_);
+      view_edited_ |= parameter_widgets(view_panel_keys(), view_config_);
       ImGui::PopItemWidth();
       ImGui::TreePop();
     }
@@ -444,8 +492,12 @@ class GuiSession {
   std::string preset_path_;
   std::string resume_directory_;  // the run whose checkpoint Start, Reset and Restart go back to
   CaseConfig running_config_, pending_, view_config_;
+  std::vector<ConfigProblem> pending_problems_;
+  bool pending_differs_ = false, pending_checked_ = false, new_preset_ = false;
   FieldViewSettings settings_, drawn_settings_;
-  std::string drawn_view_preset_;
+  bool view_edited_ = false;
+  const std::vector<std::pair<int, int>>* presses_ = nullptr;  // this frame's key presses
+  LivePhase reported_phase_ = LivePhase::building;  // the [picture] keys changed since the last picture was asked for
   std::unique_ptr<LiveSimulation> simulation_;
   FieldPicture picture_;
   std::uint64_t shown_generation_ = 0, requested_generation_ = 0;
@@ -476,9 +528,12 @@ std::string frame_statistics(std::vector<double> work_ms, std::vector<double> sw
 }
 
 // When the user last moved, clicked, scrolled or typed, and how many such events there were.
+// Key presses are kept here as they arrive: Dear ImGui 1.86 samples key state once per frame, so a
+// press and release within one frame (a fast typist, xdotool) would be lost.
 struct InputClock {
   Clock::time_point last = Clock::now();
   unsigned long events = 0;
+  std::vector<std::pair<int, int>> presses;  // GLFW key and modifiers, since the last frame
 };
 
 void touched(GLFWwindow* window) {
@@ -570,7 +625,11 @@ int run_gui(const GuiOptions& options) {
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { touched(w); });
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { touched(w); });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { touched(w); });
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { touched(w); });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    touched(w);
+    if (action == GLFW_PRESS || action == GLFW_REPEAT)
+      static_cast<InputClock*>(glfwGetWindowUserPointer(w))->presses.emplace_back(key, mods);
+  });
   glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { touched(w); });
   glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { touched(w); });
   ImGui_ImplGlfw_InitForOpenGL(window, true);
@@ -597,7 +656,10 @@ int run_gui(const GuiOptions& options) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      session.widgets(texture);
+      session.widgets(texture, input.presses);
+      for (const auto& [key, mods] : input.presses)
+        if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+      input.presses.clear();
       ImGui::Render();
       int width = 0, height = 0;
       glfwGetFramebufferSize(window, &width, &height);
@@ -626,7 +688,7 @@ int run_gui(const GuiOptions& options) {
             exit_code = 1;
           }
           std::cout << "flumelab gui: " << options.frames << " frames after the field showed, at t = " << status.time
-                    << " s; " << frame_statistics(work_ms, swap_ms, interval_ms) << "; " << session.picture_statistics()
+                    << " s, step " << status.steps << ", " << live_phase_name(status.phase) << "; " << frame_statistics(work_ms, swap_ms, interval_ms) << "; " << session.picture_statistics()
                     << (options.screenshot.empty() ? "" : "; screenshot " + options.screenshot) << "\n"
                     << "flumelab gui: " << session.reflection_estimate() << "\n";
           break;
@@ -651,6 +713,11 @@ int run_gui(const GuiOptions& options) {
         if (input.events != before) break;
         now = Clock::now();
       }
+    }
+    if (glfwWindowShouldClose(window)) {
+      const LiveStatus status = session.status();
+      std::cout << "flumelab gui: closed at t = " << status.time << " s, step " << status.steps << ", "
+                << live_phase_name(status.phase) << std::endl;
     }
   } catch (const std::exception& error) {
     std::cerr << "flumelab gui: " << error.what() << "\n";

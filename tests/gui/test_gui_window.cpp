@@ -121,3 +121,25 @@ TEST_CASE("flumelab gui without a display exits 2 and names the headless command
   CHECK(result.output.find("flumelab run PRESET --render") != std::string::npos);
   CHECK(result.output.find("xvfb-run") != std::string::npos);
 }
+
+TEST_CASE("flumelab gui answers real key presses: Space pauses, S steps once each, Ctrl+Q closes", "[gui]") {
+  const auto dir = testing::scratch("gui_keys");
+  const std::string log = (dir / "gui.log").string();
+  const auto result = testing::run(
+      "gui " + testing::tiny_preset + " --threads 1 --idle-fps 60 --out " + (dir / "out").string(),
+      "GUI_LOG=" + log + " " + virtual_display + " " + std::string(FLUMELAB_SOURCE_DIR) + "/tests/gui/press_keys.sh");
+  const std::string text = testing::read(log);
+  INFO(result.output << text);
+  REQUIRE(result.code == 0);
+  // "paused at t = ... s, step N", three "one step" lines, then "closed at ..., step N + 3, paused".
+  const std::size_t paused = text.find("paused at t = ");
+  REQUIRE(paused != std::string::npos);
+  const long long step = std::stoll(text.substr(text.find("step ", paused) + 5));
+  std::size_t steps = 0;
+  for (std::size_t at = text.find("one step"); at != std::string::npos; at = text.find("one step", at + 1)) ++steps;
+  CHECK(steps == 3);
+  const std::size_t closed = text.find("closed at t = ");
+  REQUIRE(closed != std::string::npos);
+  CHECK(std::stoll(text.substr(text.find("step ", closed) + 5)) == step + 3);
+  CHECK(text.find("paused", closed) != std::string::npos);
+}
