@@ -1,5 +1,6 @@
 // flumelab: numerical wave flume and visual lab (command-line entry point).
 #include "app/commands/commands.hpp"
+#include "app/visual/case_pictures.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -121,8 +122,10 @@ int main(int argc, char** argv) {
   flumelab::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "render frames of a finished run from its VTU snapshots");
   render_cmd->add_option("run_dir", render.run_directory, "run directory (with run.pvd and vtu/)")->required();
-  render_cmd->add_option("--style", render.style, "pressure, velocity, panel, wave-pressure or all")
-      ->check(CLI::IsMember({"pressure", "velocity", "panel", "wave-pressure", "all"}));
+  std::vector<std::string> render_styles = flumelab::frame_style_words();
+  render_styles.push_back("all");
+  render_cmd->add_option("--style", render.style, flumelab::frame_style_list(", ") + " or all")
+      ->check(CLI::IsMember(render_styles));
   render_cmd->add_option("--width", render.width, "picture width in pixels (default: the preset's picture.width_px)")
       ->check(CLI::Range(64, 8192));
   render_cmd->add_option("--height", render.height, "picture height in pixels (default: the preset's picture.height_px)")

@@ -100,6 +100,7 @@ struct FieldRenderer::Pipeline {
   PressurePanel pressure_beside;   // FrameStyle::side_by_side, left
   VelocityPanel velocity_beside;   // FrameStyle::side_by_side, right
   PressurePanel wave_alone{PressureQuantity::wave};  // FrameStyle::wave_pressure
+  PressurePanel speed_alone{PressureQuantity::speed};  // FrameStyle::speed
   std::optional<FramingWindow> frozen_framing;
   std::optional<std::array<double, 2>> frozen_pressure_range;
   std::optional<std::array<double, 2>> frozen_speed_range;
@@ -122,7 +123,7 @@ struct FieldRenderer::Pipeline {
     vtkRenderWindow* window = surface.window();
     window->AddRenderer(title_renderer);
     for (vtkRenderer* renderer : {pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
-                                  velocity_beside.renderer(), wave_alone.renderer()}) {
+                                  velocity_beside.renderer(), wave_alone.renderer(), speed_alone.renderer()}) {
       renderer->DrawOff();
       window->AddRenderer(renderer);
     }
@@ -140,9 +141,9 @@ struct FieldRenderer::Pipeline {
     }
   }
 
-  std::array<vtkRenderer*, 6> renderers() {
+  std::array<vtkRenderer*, 7> renderers() {
     return {title_renderer.Get(), pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
-            velocity_beside.renderer(), wave_alone.renderer()};
+            velocity_beside.renderer(), wave_alone.renderer(), speed_alone.renderer()};
   }
 
   void show(FrameStyle style) {
@@ -151,6 +152,7 @@ struct FieldRenderer::Pipeline {
     pressure_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
     velocity_beside.renderer()->SetDraw(style == FrameStyle::side_by_side);
     wave_alone.renderer()->SetDraw(style == FrameStyle::wave_pressure);
+    speed_alone.renderer()->SetDraw(style == FrameStyle::speed);
   }
 
   FramingWindow framing(const FieldView& view) {
@@ -224,17 +226,19 @@ RgbaBuffer FieldRenderer::render_in_place(const FieldView& view, FrameStyle styl
   frame.image_width = p.options.width;
   frame.image_height = p.options.height;
   const bool wave = style == FrameStyle::wave_pressure;
-  PressurePanel* pressure = style == FrameStyle::velocity
-                                ? nullptr
-                                : (wave ? &p.wave_alone : (both ? &p.pressure_beside : &p.pressure_alone));
-  VelocityPanel* velocity = style == FrameStyle::pressure || wave
+  const bool speed = style == FrameStyle::speed;
+  PressurePanel* pressure =
+      style == FrameStyle::velocity
+          ? nullptr
+          : (speed ? &p.speed_alone : (wave ? &p.wave_alone : (both ? &p.pressure_beside : &p.pressure_alone)));
+  VelocityPanel* velocity = style == FrameStyle::pressure || wave || speed
                                 ? nullptr
                                 : (both ? &p.velocity_beside : &p.velocity_alone);
   std::size_t panel = 0;
   if (pressure) {
     frame.layout = &p.layout.panels[panel++];
-    frame.minimum = wave ? p.wave_range[0] : p.pressure_range[0];
-    frame.maximum = wave ? p.wave_range[1] : p.pressure_range[1];
+    frame.minimum = speed ? p.speed_range[0] : (wave ? p.wave_range[0] : p.pressure_range[0]);
+    frame.maximum = speed ? p.speed_range[1] : (wave ? p.wave_range[1] : p.pressure_range[1]);
     frame.heading = both ? "(a) pressure" : "";
     if (wave) frame.colormap = &p.wave_colormap;
     pressure->update(frame);

@@ -19,6 +19,7 @@ enum class FrameStyle {
   velocity,      // (b) arrows on a regular sample grid coloured by speed (m/s), reference arrow
   side_by_side,  // (c) both panels in one picture
   wave_pressure, // (d) fluid coloured by the wave pressure p - rho g (SWL - z)+ (kPa), diverging colours
+  speed,         // (e) fluid coloured by its speed |u| (m/s), the speed range and colour map
 };
 
 enum class RangeMode {

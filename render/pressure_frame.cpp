@@ -62,8 +62,10 @@ void PressurePanel::update(const PanelFrame& frame) {
   const double spacing = effective_spacing(view);
   const double radius = std::max(0.5 * options.particle_size * spacing, 0.75 / layout.pixels_per_metre);
   const bool wave = quantity_ == PressureQuantity::wave;
+  const bool speed = quantity_ == PressureQuantity::speed;
   const double density = options.reference_density, gravity = options.gravity;
-  const auto pressure_kpa = [&view, wave, density, gravity](std::size_t i) {
+  const auto pressure_kpa = [&view, wave, speed, density, gravity](std::size_t i) {
+    if (speed) return view.velocity ? view.velocity[i].norm() : 0.0;
     if (!view.pressure) return 0.0;
     return (wave ? wave_pressure(view, i, density, gravity) : view.pressure[i]) / 1000.0;
   };
@@ -91,7 +93,7 @@ void PressurePanel::update(const PanelFrame& frame) {
   }
 
   still_water_.update(layout.window, view.still_water_level, std::max(1.5, frame.image_height / 360.0));
-  place_scalar_bar(bar_, table_, wave ? "p - p_still (kPa)" : "p (kPa)", layout.scalar_bar, layout.panel, frame.image_height);
+  place_scalar_bar(bar_, table_, speed ? "|u| (m/s)" : (wave ? "p - p_still (kPa)" : "p (kPa)"), layout.scalar_bar, layout.panel, frame.image_height);
   place_heading(time_text_, heading_text_, frame);
   set_panel_camera(renderer_, layout, frame.image_width, frame.image_height);
 }

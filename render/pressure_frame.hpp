@@ -15,14 +15,15 @@
 
 namespace flumelab {
 
-// What the panel colours: the pressure, or the wave pressure (pressure minus still-water pressure).
-enum class PressureQuantity { total, wave };
+// What the panel colours: the pressure, the wave pressure (pressure minus still-water pressure),
+// or the speed |u| of the fluid (m/s; the same discs, another scalar).
+enum class PressureQuantity { total, wave, speed };
 
 class PressurePanel {
  public:
   explicit PressurePanel(PressureQuantity quantity = PressureQuantity::total);
   vtkRenderer* renderer() const { return renderer_; }
-  // Rebuilds the scene for one frame (frame.minimum/maximum: colour range in kPa).
+  // Rebuilds the scene for one frame (frame.minimum/maximum: colour range in kPa, m/s for speed).
   void update(const PanelFrame& frame);
   // The fluid and walls of the last frame, to lay under the rendered picture (none with the
   // smooth field, where VTK draws the walls).

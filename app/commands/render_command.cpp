@@ -82,7 +82,7 @@ int render_command(const RenderOptions& options) {
   } else {
     FrameStyle style;
     if (!parse_frame_style(options.style, &style)) {
-      std::cerr << "flumelab render: bad input: --style " << options.style << " (pressure, velocity, panel, wave-pressure or all)\n";
+      std::cerr << "flumelab render: bad input: --style " << options.style << " (" << frame_style_list(", ") << " or all)\n";
       return 2;
     }
     styles = {style};

@@ -101,6 +101,7 @@ std::array<double, 2> first_range(const FieldRenderer& renderer, FrameStyle styl
   switch (style) {
     case FrameStyle::velocity: return renderer.speed_range();
     case FrameStyle::wave_pressure: return renderer.wave_pressure_range();
+    case FrameStyle::speed: return renderer.speed_range();
     default: return renderer.pressure_range();
   }
 }

@@ -572,7 +572,7 @@ int run_gui(const GuiOptions& options) {
   }
   FrameStyle style;
   if (!parse_frame_style(options.style, &style)) {
-    std::cerr << "flumelab gui: --style " << options.style << ": expected pressure, velocity, panel or wave-pressure\n";
+    std::cerr << "flumelab gui: --style " << options.style << ": expected " << frame_style_list() << "\n";
     return 2;
   }
   std::string preset =

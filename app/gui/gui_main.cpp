@@ -1,6 +1,7 @@
 // flumelab-gui: the Dear ImGui front end (also started by `flumelab gui`). Linked without the
 // headless OSMesa library, so VTK and ImGui draw through the window system's OpenGL.
 #include "app/gui/gui_app.hpp"
+#include "app/visual/case_pictures.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--idle-fps", options.idle_fps, "frame rate after 2 s without input (default 20)")
       ->check(CLI::Range(1.0, 240.0));
   app.add_flag("--paused", options.paused, "start paused (Resume or Step to go on)");
-  app.add_option("--style", options.style, "field shown first: pressure, velocity, panel, wave-pressure");
+  app.add_option("--style", options.style, "field shown first: " + flumelab::frame_style_list());
   app.add_option("--frames", options.frames,
                  "scripted: after the field first shows, run N frames, then save what is asked and exit")
       ->check(CLI::Range(1, 1000000));

@@ -118,6 +118,7 @@ const char* frame_style_name(FrameStyle style) {
     case FrameStyle::velocity: return "velocity";
     case FrameStyle::side_by_side: return "panel";
     case FrameStyle::wave_pressure: return "wave_pressure";
+    case FrameStyle::speed: return "speed";
   }
   return "frame";
 }
@@ -127,6 +128,7 @@ bool parse_frame_style(const std::string& name, FrameStyle* style) {
   else if (name == "velocity") *style = FrameStyle::velocity;
   else if (name == "panel" || name == "side-by-side") *style = FrameStyle::side_by_side;
   else if (name == "wave-pressure" || name == "wave_pressure") *style = FrameStyle::wave_pressure;
+  else if (name == "speed") *style = FrameStyle::speed;
   else return false;
   return true;
 }
@@ -139,8 +141,26 @@ std::string frame_file_name(FrameStyle style, int index) {
 
 const std::vector<FrameStyle>& all_frame_styles() {
   static const std::vector<FrameStyle> styles = {FrameStyle::pressure, FrameStyle::velocity, FrameStyle::side_by_side,
-                                                 FrameStyle::wave_pressure};
+                                                 FrameStyle::wave_pressure, FrameStyle::speed};
   return styles;
+}
+
+std::vector<std::string> frame_style_words() {
+  std::vector<std::string> words;
+  for (FrameStyle style : all_frame_styles()) {
+    std::string word = frame_style_name(style);
+    std::replace(word.begin(), word.end(), '_', '-');
+    words.push_back(word);
+  }
+  return words;
+}
+
+std::string frame_style_list(const std::string& last_joiner) {
+  const std::vector<std::string> words = frame_style_words();
+  std::string text;
+  for (std::size_t k = 0; k < words.size(); ++k)
+    text += (k == 0 ? "" : (k + 1 == words.size() ? last_joiner : ", ")) + words[k];
+  return text;
 }
 
 const char* frame_style_label(FrameStyle style) {
@@ -149,6 +169,7 @@ const char* frame_style_label(FrameStyle style) {
     case FrameStyle::velocity: return "velocity: arrows coloured by speed |u| (m/s)";
     case FrameStyle::side_by_side: return "pressure and velocity side by side";
     case FrameStyle::wave_pressure: return "wave pressure p - rho g (SWL - z) (kPa)";
+    case FrameStyle::speed: return "speed |u| (m/s)";
   }
   return "frame";
 }

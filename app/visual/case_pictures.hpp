@@ -45,6 +45,11 @@ const char* frame_style_label(FrameStyle style);
 bool parse_frame_style(const std::string& name, FrameStyle* style);
 std::string frame_file_name(FrameStyle style, int index);
 const std::vector<FrameStyle>& all_frame_styles();
+// The styles as command lines write them ("pressure", "velocity", "panel", "wave-pressure",
+// "speed"), from all_frame_styles(); parse_frame_style accepts each.
+std::vector<std::string> frame_style_words();
+// "pressure, velocity, panel, wave-pressure or speed" for messages.
+std::string frame_style_list(const std::string& last_joiner = " or ");
 
 // An owning copy of the simulation's current particles (what simulation_view points at).
 FieldSnapshot simulation_snapshot(const Simulation& simulation, const std::string& title, double still_water_level);

@@ -343,6 +343,35 @@ TEST_CASE("wave-pressure frame colours p - rho g (SWL - z) with the diverging ma
   }
 }
 
+TEST_CASE("speed frame colours each fluid particle by |u| with the speed range and colour map", "[render][speed]") {
+  // The synthetic tank's velocity: u = 0.5 (0.6 + 0.4 sin(pi x / L)), w = 0.05 cos(pi z / d).
+  const FieldSnapshot tank = test_fields::hydrostatic_tank();
+  FrameOptions options = hydrostatic_options();  // speed 0 .. 1 m/s, viridis
+  FieldRenderer renderer(options);
+  const RgbImage image = renderer.render(tank.view(), FrameStyle::speed);
+  write_png(image, output_path("speed.png"));
+  REQUIRE(renderer.layout().panels.size() == 1);
+  CHECK(renderer.speed_range()[0] == 0.0);
+  CHECK(renderer.speed_range()[1] == 1.0);
+  const PanelLayout& panel = renderer.layout().panels[0];
+  const Colormap map("viridis");
+  const double dx = tank.particle_spacing, length = 4.0, depth = 1.0;
+  int checked = 0;
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{10, 50}, {100, 20}, {200, 80}, {300, 5}, {390, 95}}) {
+    const double x = (i + 0.5) * dx, z = (j + 0.5) * dx;
+    const double u = 0.5 * (0.6 + 0.4 * std::sin(M_PI * x / length)), w = 0.05 * std::cos(M_PI * z / depth);
+    const double speed = std::hypot(u, w);
+    const RgbPixel expected = to_pixel(map.colour(speed, 0.0, 1.0));
+    const RgbPixel actual = pixel_at(image, panel, x, z);
+    INFO("x = " << x << ", z = " << z << ", |u| = " << speed << " m/s: rgb " << int(actual.red) << " "
+                << int(actual.green) << " " << int(actual.blue) << " expected " << int(expected.red) << " "
+                << int(expected.green) << " " << int(expected.blue));
+    CHECK(colour_distance(actual, expected) <= 3);
+    ++checked;
+  }
+  CHECK(checked == 5);
+}
+
 TEST_CASE("tile_images lays pictures out in rows and columns with gaps", "[render]") {
   auto filled = [](int width, int height, std::uint8_t value) {
     RgbImage image;
