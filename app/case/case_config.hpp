@@ -113,6 +113,7 @@ struct PictureSection {
   std::string colormap = "viridis";   // "viridis" | "jet" | "coolwarm" | "greys"
   ColourRangeMode colour_range = ColourRangeMode::fixed;
   Real wave_pressure_max_kpa = 0.0;   // wave-pressure colours -max .. max; 0 = rho g H of the case's wave
+  Real pressure_max_kpa = 0.0;        // pressure colours 0 .. max; 0 = rho g d rounded up
   std::vector<Real> figure_times_s;   // times of the figure-10 style pictures and figure 11-12 charts
 };
 

@@ -343,6 +343,10 @@ std::vector<ParameterSpec> make_table() {
                                  "fixed: one range for every frame of a run, so frames compare; automatic: each "
                                  "frame's own range",
                                  [](C& c) -> ColourRangeMode& { return c.picture.colour_range; }),
+      number<C>("picture.pressure_max_kpa", "Pressure colour range", "kPa", 0.0, 10000.0,
+                "pressure is coloured from 0 to max (fixed colour range); 0 = rho g d, the still water's pressure "
+                "at the bed, rounded up",
+                [](C& c) -> Real& { return c.picture.pressure_max_kpa; }),
       number<C>("picture.wave_pressure_max_kpa", "Wave-pressure colour range", "kPa", 0.0, 1000.0,
                 "wave pressure (p minus the still-water pressure at the particle's height) is coloured from "
                 "-max to +max; 0 = rho g H of the case's wave, rounded up",

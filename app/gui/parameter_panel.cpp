@@ -149,7 +149,7 @@ const std::vector<std::string>& main_panel_keys() {
 const std::vector<std::string>& view_panel_keys() {
   static const std::vector<std::string> keys = {
       "picture.colormap", "picture.colour_range", "picture.framing", "picture.window_length_m",
-      "picture.speed_max_m_s", "picture.wave_pressure_max_kpa", "picture.pressure_field"};
+      "picture.pressure_max_kpa", "picture.speed_max_m_s", "picture.wave_pressure_max_kpa", "picture.pressure_field"};
   return keys;
 }
 

@@ -52,6 +52,11 @@ FrameOptions case_frame_options(const CaseConfig& config, FrameOptions options) 
     options.speed_range.mode = RangeMode::automatic;
     options.wave_pressure_range.mode = RangeMode::automatic;
   }
+  if (config.picture.pressure_max_kpa > 0.0 && options.pressure_range.mode == RangeMode::fixed &&
+      std::isnan(options.pressure_range.maximum)) {
+    options.pressure_range.minimum = 0.0;
+    options.pressure_range.maximum = config.picture.pressure_max_kpa;
+  }
   ColourRange& wave_range = options.wave_pressure_range;
   if (wave_range.mode == RangeMode::fixed && std::isnan(wave_range.maximum)) {
     // +-rho g H: the wave pressure at still water under a crest of height H at a wall (a standing

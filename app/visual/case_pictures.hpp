@@ -23,8 +23,9 @@ std::string case_title(const CaseConfig& config);
 // picture.speed_max_m_s when set; else, for wave cases, 0 .. the linear standing wave's surface
 // speed H omega / tanh(kd) rounded up (the renderer's own default, taken from the still water of
 // the first frame, would clip every wave), and for a dam break 0 .. sqrt(2 g d) rounded up.
-// Pressure keeps the renderer's default, 0 .. rho g d rounded up. Wave pressure: -r .. r with r =
-// picture.wave_pressure_max_kpa, else rho g H of the case's wave rounded up.
+// Pressure: 0 .. picture.pressure_max_kpa when set, else the renderer's default, 0 .. rho g d
+// rounded up. Wave pressure: -r .. r with r = picture.wave_pressure_max_kpa, else rho g H of the
+// case's wave rounded up.
 FrameOptions case_frame_options(const CaseConfig& config, FrameOptions options = {});
 
 // The still-water line of a case's pictures: the depth, or NaN for a dam break's column.

@@ -402,6 +402,10 @@ TEST_CASE("Picture settings from the preset: structure window, speed range, smoo
   config.picture.colour_range = ColourRangeMode::fixed;
   config.picture.speed_max_m_s = 1.25;
   CHECK(case_frame_options(config).speed_range.maximum == Approx(1.25));
+  CHECK(std::isnan(case_frame_options(config).pressure_range.maximum));  // the renderer's 0 .. rho g d
+  config.picture.pressure_max_kpa = 3.0;
+  CHECK(case_frame_options(config).pressure_range.minimum == 0.0);
+  CHECK(case_frame_options(config).pressure_range.maximum == 3.0);
   // A dam break: sqrt(2 g d) of its column, and no framing window by default.
   CaseConfig dambreak = load_preset(preset_directory() + "/dambreak.toml");
   const FrameOptions dam = case_frame_options(dambreak);
