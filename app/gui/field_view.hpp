@@ -64,7 +64,6 @@ class LiveFieldView {
   std::condition_variable wake_;
   bool stop_ = false, pending_ = false, drawing_ = false;
   CaseConfig config_;
-  std::string config_key_;
   std::shared_ptr<const FieldSnapshot> snapshot_;
   FieldViewSettings settings_;
   FieldPicture picture_;

@@ -121,7 +121,6 @@ class GuiSession {
   void start(bool paused) {
     simulation_.reset();
     picture_ = FieldPicture();
-    shown_generation_ = 0;
     requested_generation_ = 0;
     reflection_text_.clear();
     if (!resume_directory_.empty())
@@ -500,7 +499,7 @@ class GuiSession {
   LivePhase reported_phase_ = LivePhase::building;  // the [picture] keys changed since the last picture was asked for
   std::unique_ptr<LiveSimulation> simulation_;
   FieldPicture picture_;
-  std::uint64_t shown_generation_ = 0, requested_generation_ = 0;
+  std::uint64_t requested_generation_ = 0;
   int pictures_shown_ = 0;
   std::vector<double> picture_ms_;  // drawing time of every picture shown
   std::string reflection_text_, message_;
