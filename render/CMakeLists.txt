@@ -88,4 +88,6 @@ target_compile_definitions(flumelab_render_tests PRIVATE
 catch_discover_tests(flumelab_render_tests
   TEST_PREFIX "render."
   EXTRA_ARGS --warn NoTests
-  PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  PROPERTIES LABELS fast ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# LABELS fast: scripts/test runs `ctest -L fast` and `-L slow`; without a label these 24 tests
+# (about 4 s, 10 s under the sanitizers) ran in no tier.
