@@ -122,8 +122,8 @@ struct FieldRenderer::Pipeline {
     title_renderer->AddActor2D(title_text);
     vtkRenderWindow* window = surface.window();
     window->AddRenderer(title_renderer);
-    for (vtkRenderer* renderer : {pressure_alone.renderer(), velocity_alone.renderer(), pressure_beside.renderer(),
-                                  velocity_beside.renderer(), wave_alone.renderer(), speed_alone.renderer()}) {
+    for (vtkRenderer* renderer : renderers()) {
+      if (renderer == title_renderer) continue;
       renderer->DrawOff();
       window->AddRenderer(renderer);
     }

@@ -107,18 +107,14 @@ class LiveSimulation::Tap : public RunObserver, public ProbeSeriesSink {
   long long last_steps_ = 0;
 };
 
-LiveSimulation::LiveSimulation(const CaseConfig& config, int threads, bool start_paused) : config_(config) {
-  status_.duration = config.time.duration_s;
-  status_.message = "building the case";
-  if (start_paused) control_.pause();
-  worker_ = std::thread([this, threads] { work(threads); });
-}
+LiveSimulation::LiveSimulation(const CaseConfig& config, int threads, bool start_paused)
+    : LiveSimulation(config, std::string(), threads, start_paused) {}
 
 LiveSimulation::LiveSimulation(const CaseConfig& config, const std::string& run_directory, int threads,
                                bool start_paused)
     : config_(config), run_directory_(run_directory) {
   status_.duration = config.time.duration_s;
-  status_.message = "loading the checkpoint of " + run_directory;
+  status_.message = run_directory.empty() ? "building the case" : "loading the checkpoint of " + run_directory;
   if (start_paused) control_.pause();
   worker_ = std::thread([this, threads] { work(threads); });
 }

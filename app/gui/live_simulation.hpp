@@ -38,7 +38,7 @@ struct LiveStatus {
 class LiveSimulation {
  public:
   LiveSimulation(const CaseConfig& config, int threads, bool start_paused = false);
-  // From a run's checkpoint (RUN_DIR/checkpoint.h5, the case its preset as run, `config` being
+  // From a run's checkpoint ("" for t = 0: the constructor above) (RUN_DIR/checkpoint.h5, the case its preset as run, `config` being
   // resume_config(RUN_DIR)): the state as it was saved, the probe tables prefilled with the run's
   // series up to the checkpoint's time. The run directory is only read.
   LiveSimulation(const CaseConfig& config, const std::string& run_directory, int threads, bool start_paused = false);
