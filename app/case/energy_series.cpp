@@ -59,12 +59,14 @@ void EnergySeriesWriter::on_output(const Simulation& simulation, int) {
 }
 
 void ProgressPrinter::on_progress(const ProgressInfo& p) {
+  if (!line_.due()) return;
   const int eta = static_cast<int>(p.eta_seconds + 0.5);
-  std::fprintf(stderr, "\r  t = %8.4f / %.4f s  | %8.1f steps/s | step %lld | dt %.3e s | ETA %02d:%02d:%02d   ",
-               p.time, p.duration, p.steps_per_second, p.steps, p.dt, eta / 3600, (eta / 60) % 60, eta % 60);
-  std::fflush(stderr);
+  char text[200];
+  std::snprintf(text, sizeof text, "  t = %8.4f / %.4f s  | %8.1f steps/s | step %lld | dt %.3e s | ETA %02d:%02d:%02d",
+                p.time, p.duration, p.steps_per_second, p.steps, p.dt, eta / 3600, (eta / 60) % 60, eta % 60);
+  line_.print(text);
 }
 
-void ProgressPrinter::on_finish(const Simulation&) { std::fprintf(stderr, "\n"); }
+void ProgressPrinter::on_finish(const Simulation&) { line_.finish(); }
 
 }  // namespace flumelab

@@ -1,6 +1,7 @@
 // Observers of a run: the energy budget as a CSV time series, and the progress line.
 #pragma once
 #include "app/case/flume_case.hpp"
+#include "app/case/progress_line.hpp"
 #include "app/case/run_file.hpp"
 
 #include "engine/sph/runner.hpp"
@@ -37,6 +38,9 @@ class ProgressPrinter : public RunObserver {
  public:
   void on_progress(const ProgressInfo& progress) override;
   void on_finish(const Simulation& simulation) override;
+
+ private:
+  ProgressLine line_;
 };
 
 }  // namespace flumelab

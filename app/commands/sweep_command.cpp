@@ -4,6 +4,7 @@
 #include "app/case/design_model.hpp"
 #include "app/case/parameters.hpp"
 #include "app/case/preset_file.hpp"
+#include "app/case/progress_line.hpp"
 #include "app/case/run_directory.hpp"
 #include "app/case/sweep_plan.hpp"
 #include "app/case/sweep_results.hpp"
@@ -204,7 +205,7 @@ pid_t start_case(const std::string& out, const SweepCase& c, int threads, bool v
 }
 
 void print_row(const SweepRow& row) {
-  std::fprintf(stderr, "\n  %s %s: K_r %.3f (model %.3f), H_I %.4f m, p_swl %.0f / %.0f Pa, %.0f s\n",
+  std::fprintf(stderr, "  %s %s: K_r %.3f (model %.3f), H_I %.4f m, p_swl %.0f / %.0f Pa, %.0f s\n",
                row.case_name.c_str(), row.status.c_str(), row.Kr_2gauge, row.Kr_model, row.H_incident, row.p_swl_max,
                row.p_swl_min, row.wall_s);
 }
@@ -222,7 +223,8 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
   const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   std::map<int, SweepRow> rows;
   std::vector<const SweepCase*> pending;
-  double total_seconds = 0.0, done_seconds = 0.0;
+  // resumed_seconds: what resumed cases had simulated before this command, not counted as its progress.
+  double total_seconds = 0.0, done_seconds = 0.0, resumed_seconds = 0.0;
   int skipped = 0, failed = 0;
   for (const SweepCase* c : cases) {
     if (!c->invalid.empty()) {
@@ -245,9 +247,11 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
   std::vector<Child> running;
   std::size_t next = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto last_print = start - std::chrono::seconds(10);
+  ProgressLine progress_line(stderr, 2.0, 60.0);
   while (next < pending.size() || !running.empty()) {
     while (!interrupted && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      if (case_state(options.out, *pending[next]) == "resumable")
+        resumed_seconds += simulated_so_far(case_directory(options.out, *pending[next]));
       running.push_back({start_case(options.out, *pending[next], threads, options.vtu), pending[next]});
       ++next;
     }
@@ -266,33 +270,38 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
       rows[c.index] = status == "finished" ? measured_row(c, options.out, status)
                                            : sweep_row(c.name, c.config, case_directory(options.out, c), status);
       write_results(options.out, rows);
-      if (!options.quiet) print_row(rows[c.index]);
+      if (!options.quiet) {
+        progress_line.finish();
+        print_row(rows[c.index]);
+      }
       continue;
     }
     if (interrupted) {
       for (const Child& c : running) kill(c.pid, SIGTERM);
       for (const Child& c : running) waitpid(c.pid, nullptr, 0);
-      std::fprintf(stderr, "\nflumelab sweep: interrupted; %zu cases in results.csv. The same command resumes "
+      progress_line.finish();
+      std::fprintf(stderr, "flumelab sweep: interrupted; %zu cases in results.csv. The same command resumes "
                    "(finished cases are kept).\n", rows.size());
       return 1;
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (!options.quiet && now - last_print >= std::chrono::seconds(2)) {
-      last_print = now;
+    if (!options.quiet && progress_line.due()) {
       double progressed = done_seconds;
       for (const Child& c : running) progressed += simulated_so_far(case_directory(options.out, *c.sweep_case));
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double eta = progressed > 0.0 ? elapsed * (total_seconds - progressed) / progressed : 0.0;
-      std::fprintf(stderr, "\r  sweep: %zu / %zu cases done (%d failed), %zu running | simulated %.1f / %.1f s | "
-                   "elapsed %s | ETA %s   ",
-                   rows.size(), cases.size(), failed, running.size(), progressed, total_seconds,
-                   clock_text(elapsed).c_str(), clock_text(eta).c_str());
-      std::fflush(stderr);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double gained = progressed - resumed_seconds;
+      const double eta = gained > 0.0 ? elapsed * (total_seconds - progressed) / gained : 0.0;
+      char text[240];
+      std::snprintf(text, sizeof text, "  sweep: %zu / %zu cases done (%d failed), %zu running | simulated %.1f / %.1f s | "
+                    "elapsed %s | ETA %s",
+                    rows.size(), cases.size(), failed, running.size(), progressed, total_seconds,
+                    clock_text(elapsed).c_str(), gained > 0.0 ? clock_text(eta).c_str() : "--:--:--");
+      progress_line.print(text);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  progress_line.finish();
   if (!options.quiet)
-    std::fprintf(stderr, "\nflumelab sweep: %zu cases, %d failed; %s/results.csv\n", rows.size(), failed,
+    std::fprintf(stderr, "flumelab sweep: %zu cases, %d failed; %s/results.csv\n", rows.size(), failed,
                  options.out.c_str());
   return failed > 0 ? 1 : 0;
 }
