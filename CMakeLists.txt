@@ -48,6 +48,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()
 
+# One compiled Catch2 runner for all five test programs (the header's main takes 18 s to compile;
+# once instead of five times saves over a minute of each build).
+find_package(Catch2 2 REQUIRED)
+add_library(flumelab_catch_main STATIC tests/catch_main.cpp)
+target_link_libraries(flumelab_catch_main PUBLIC Catch2::Catch2)
+
 add_subdirectory(engine)
 if(EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)

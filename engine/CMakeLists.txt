@@ -18,3 +18,10 @@ target_compile_options(flumelab_engine PRIVATE -Wall -Wextra)
 # nonlinear tank).
 set_source_files_properties(analysis/reflection_analysis.cpp waves/nonlinear_standing_wave.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# Sanitized build (scripts/test's last stage): the nonlinear tank's dense solves (Eigen's blocked
+# matrix products) ran 27 times slower under AddressSanitizer, 680 of the sanitized fast tier's
+# 1630 test-seconds; that one file is built without it (UndefinedBehaviorSanitizer and Eigen's
+# index assertions stay). Measured: the volume-and-energy tank test 136 s -> 17 s.
+if(FLUMELAB_SANITIZE)
+  set_property(SOURCE waves/nonlinear_standing_wave.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=address)
+endif()

@@ -80,8 +80,9 @@ vtk_module_autoinit(TARGETS flumelab_render MODULES ${FLUMELAB_RENDER_VTK_MODULE
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 file(GLOB FLUMELAB_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_render_*.cpp)
-add_executable(flumelab_render_tests tests_main.cpp ${FLUMELAB_RENDER_TEST_SOURCES})
-target_link_libraries(flumelab_render_tests PRIVATE flumelab_render Catch2::Catch2)
+add_executable(flumelab_render_tests ${FLUMELAB_RENDER_TEST_SOURCES})
+target_link_libraries(flumelab_render_tests PRIVATE flumelab_render flumelab_catch_main)
+target_precompile_headers(flumelab_render_tests PRIVATE <catch2/catch.hpp>)
 target_compile_options(flumelab_render_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(flumelab_render_tests PRIVATE
   FLUMELAB_RENDER_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/test_output")

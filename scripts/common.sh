@@ -40,11 +40,11 @@ build_project() {
 }
 
 # The fast tests once more, built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (build-sanitize/, -O1 with debug information): any report fails the run.
+# (build-sanitize/, -O1 with line tables, -g1: the reports keep files and lines): any report fails the run.
 FLUMELAB_SANITIZE_BUILD="${FLUMELAB_SANITIZE_BUILD:-$FLUMELAB_ROOT/build-sanitize}"
 sanitized_fast_tests() {
   cmake -S "$FLUMELAB_ROOT" -B "$FLUMELAB_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -ffp-contract=off" -DFLUMELAB_SANITIZE=ON
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -ffp-contract=off" -DFLUMELAB_SANITIZE=ON
   cmake --build "$FLUMELAB_SANITIZE_BUILD" -j 2
   (cd "$FLUMELAB_SANITIZE_BUILD" &&
     ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \

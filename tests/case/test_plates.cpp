@@ -1,7 +1,7 @@
 // Tier 2-3: plates with water on both sides (the cases of `flumelab validate --case plate` and
 // `--case slot-drain`, at the presets' resolution). A plate without slots holds 0.6 m of water
-// against 0.3 m: after 10 s each face reads its own side's hydrostatic pressure within 1 % at three
-// heights and no particle has crossed. A chamber filled higher than the sea drains through a slot by
+// against 0.3 m: after 3 s (validate: 10 s) each face reads its own side's hydrostatic pressure
+// within 1 % at three heights and no particle has crossed. A chamber filled higher than the sea drains through a slot by
 // the unsteady orifice law with C in the textbook range; with porosity 0 the plate holds.
 #include "app/case/preset_file.hpp"
 #include "app/validation/structure_validation.hpp"
@@ -27,7 +27,9 @@ void print_and_check(const StructureValidation& result) {
 
 TEST_CASE("A plate without slots holds 0.6 m of water against 0.3 m: each face reads its own side's hydrostatics",
           "[plates][slow]") {
-  const CaseConfig config = load_preset(preset_directory() + "/validation-plate.toml");
+  // The first 3 s of `flumelab validate --case plate` (10 s): the pressures are read over the last
+  // second, 2-3 s. Measured at 3 s: errors 0.02-0.11 % on the six probes, level changes 2e-6 m.
+  const CaseConfig config = load_preset(preset_directory() + "/validation-plate.toml", {"time.duration_s=3"});
   const StructureValidation result = validate_two_level_plate(config, true);
   print_and_check(result);
   int judged_pressures = 0;

@@ -40,16 +40,25 @@ double number_density_after(KernelCorrection kernel_correction, double duration)
 
 }  // namespace
 
+// About 31 periods of the section 2.2 waves.
+constexpr double wave_duration_s = 25.0;
+
 TEST_CASE("Waves in a closed flume keep the water's area (no compaction of the particles)", "[volume][waves][slow]") {
-  const double duration = 25.0;  // about 31 periods of the section 2.2 waves
-  const double momentum_only = number_density_after(KernelCorrection::momentum, duration);
-  const double both = number_density_after(KernelCorrection::both, duration);
-  std::printf("number density below the troughs after %.0f s of waves, / (1/dp^2): CSPM in momentum only %.4f, "
-              "in momentum and continuity %.4f\n",
-              duration, momentum_only, both);
+  const double momentum_only = number_density_after(KernelCorrection::momentum, wave_duration_s);
+  std::printf("number density below the troughs after %.0f s of waves, / (1/dp^2): CSPM in momentum only %.4f\n",
+              wave_duration_s, momentum_only);
   // Initially exactly 1 (a square lattice, up to the band's edges). A 1 % change lowers a 0.4 m
   // water column by 4 mm, 5 % of the wave height.
-  // Measured: 0.9979 with the default, 1.0323 with CSPM in both (no correction at all: 1.0000).
+  // Measured: 0.9979 with the default (no correction at all: 1.0000).
   CHECK(momentum_only == Approx(1.0).margin(0.01));
-  CHECK(both > 1.015);  // the compaction the default avoids
+}
+
+TEST_CASE("With CSPM in the continuity equation too the same waves compact the particles", "[volume][waves][long]") {
+  // [long] (135 s, not in CI): the counter-example that shows the test above can fail.
+  const double both = number_density_after(KernelCorrection::both, wave_duration_s);
+  std::printf("number density below the troughs after %.0f s of waves, / (1/dp^2): CSPM in momentum and continuity "
+              "%.4f\n",
+              wave_duration_s, both);
+  // Measured: 1.0323.
+  CHECK(both > 1.015);
 }

@@ -72,7 +72,10 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
 }
 
 TEST_CASE("Forty periods of the standing wave keep their antinodes and the water's area, shortened",
-          "[validation][waves][slow]") {
+          "[validation][waves][long]") {
+  // [long] (327 s, not in CI): in the slow tier the scheme's long-run loss is guarded by the
+  // closed tank's forty periods below (about 100 s) and the water's area by 31 periods of waves in a
+  // closed flume (test_volume_conservation.cpp).
   // `flumelab validate --case standing-wave-40` at dp = 0.02 m (H/dp = 4). The full case at dp =
   // 0.01 m is judged at 3 % and 0.5 % (measured -3.8 % and +0.30 % with the Riemann limiter at
   // eta = 0, 2.1 % and +0.23 % with eta = 1); at this resolution twice that (measured -2.8 % and
