@@ -29,14 +29,19 @@ int apply_thread_count(int threads) {
 
 namespace {
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Writes the whole state every `interval` simulated seconds, at the end and when the run is
 // interrupted; run.h5 is flushed first, so the probe rows up to the checkpoint are on disk with it.
 class Checkpointer : public RunObserver {
  public:
+  // `earlier_wall_s`: the wall time of the run's earlier parts (0 for a new run, negative: unknown).
   Checkpointer(std::string path, RunFileWriter& run_file, std::string preset_text, double interval, double start_time,
-               int start_output)
+               int start_output, double earlier_wall_s)
       : path_(std::move(path)), run_file_(run_file), preset_text_(std::move(preset_text)), interval_(interval),
-        last_output_(start_output) {
+        last_output_(start_output), earlier_wall_s_(earlier_wall_s), start_(std::chrono::steady_clock::now()) {
     next_ = interval_ > 0.0 ? (std::floor(start_time / interval_ + 1e-9) + 1.0) * interval_ : 0.0;
   }
   void on_output(const Simulation& simulation, int output_index) override {
@@ -63,8 +68,9 @@ class Checkpointer : public RunObserver {
     const auto start = std::chrono::steady_clock::now();
     run_file_.link_checkpoint();
     run_file_.flush(true);
+    const double wall = earlier_wall_s_ < 0.0 ? -1.0 : earlier_wall_s_ + seconds_since(start_);
     bytes_ = write_checkpoint(path_, simulation,
-                              {simulation.time(), simulation.step_count(), last_output_, preset_text_});
+                              {simulation.time(), simulation.step_count(), last_output_, preset_text_, wall});
     milliseconds_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++count_;
     last_steps_ = simulation.step_count();
@@ -79,6 +85,8 @@ class Checkpointer : public RunObserver {
   long long last_steps_ = -1;
   double milliseconds_ = 0.0;
   std::uintmax_t bytes_ = 0;
+  double earlier_wall_s_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 // Keeps the header and the first `rows` rows of a CSV series (written aside, renamed): the rows of
@@ -119,7 +127,8 @@ void remove_snapshots_after(const std::string& run_directory, int last_snapshot)
 }
 
 void write_summary_json(const RunDirectory& directory, const CaseConfig& config, const Simulation& simulation,
-                        const CaseRunResult& result, int threads, bool resumed, RunOutputs* outputs) {
+                        const CaseRunResult& result, int threads, const ResumePoint* resume, RunOutputs* outputs) {
+  const bool resumed = resume != nullptr;
   const auto& faces = simulation.solid_faces();
   const std::string path = directory.file("summary.json");
   std::ofstream out(path);
@@ -128,7 +137,12 @@ void write_summary_json(const RunDirectory& directory, const CaseConfig& config,
       << ", \"wall_s\": " << result.summary.wall_seconds << ", \"outputs\": " << result.summary.outputs
       << ", \"threads\": " << threads << ", \"scheme\": \"" << choice_name("sph.scheme", config)
       << "\", \"last_dt\": " << result.last_dt << ", \"resumed\": " << (resumed ? "true" : "false")
-      << ", \"total_steps\": " << simulation.step_count() << ", \"end_time_s\": " << simulation.time()
+      << ", \"total_steps\": " << simulation.step_count() << ", \"end_time_s\": " << simulation.time();
+  // The whole run's wall time, its earlier parts included (left out where a resumed checkpoint
+  // did not record them).
+  if (!resumed || resume->wall_seconds >= 0.0)
+    out << ", \"total_wall_s\": " << (resumed ? resume->wall_seconds : 0.0) + result.summary.wall_seconds;
+  out
       << ", \"checkpoints\": " << result.checkpoints << ", \"checkpoint_ms\": " << result.checkpoint_ms
       << ", \"checkpoint_bytes\": " << result.checkpoint_bytes << ", \"run_h5_ms\": " << result.run_file_ms
       << ", \"h5_snapshot_ms\": " << result.snapshot_ms << ", \"h5_snapshot_bytes\": " << result.snapshot_bytes;
@@ -198,7 +212,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
   const double interval =
       options.checkpoint_interval_s >= 0.0 ? options.checkpoint_interval_s : config.time.checkpoint_interval_s;
   Checkpointer checkpointer(checkpoint_path, run_file, preset_text, interval, simulation.time(),
-                            resume ? resume->last_output : 0);
+                            resume ? resume->last_output : 0, resume ? resume->wall_seconds : 0.0);
   ProgressPrinter progress;
   runner.add_observer(energy);
   runner.add_observer(probes);
@@ -242,7 +256,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
     directory.write_status("interrupted", message.str());
     return result;
   }
-  write_summary_json(directory, config, simulation, result, options.threads, resume != nullptr, options.outputs);
+  write_summary_json(directory, config, simulation, result, options.threads, resume, options.outputs);
   directory.write_status("finished", "");
   const auto& faces = simulation.solid_faces();
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -297,6 +311,7 @@ CaseRunResult resume_case(const CaseConfig& config, const std::string& run_direc
   point.time = info.time;
   point.last_output = info.output_index;
   point.last_snapshot = info.output_index / snapshot_stride(config.time);
+  point.wall_seconds = info.wall_seconds;
   return run_in_directory(config, directory, options, &point);
 }
 

@@ -21,6 +21,7 @@ struct ResumePoint {
   double time = 0.0;
   int last_output = 0;
   int last_snapshot = 0;
+  double wall_seconds = -1.0;  // the run's wall time before the checkpoint (negative: unknown)
 };
 
 // Further outputs of a run, made once its case is built.

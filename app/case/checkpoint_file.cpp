@@ -109,6 +109,7 @@ std::uintmax_t write_checkpoint(const std::string& path, const Simulation& simul
     file.set_attribute("/checkpoint", "steps", static_cast<double>(info.steps));
     file.set_attribute("/checkpoint", "output_index", static_cast<double>(info.output_index));
     file.set_attribute("/checkpoint", "particles", static_cast<double>(simulation.particles().size()));
+    if (info.wall_seconds >= 0.0) file.set_attribute("/checkpoint", "wall_s", info.wall_seconds);
     Hdf5StateWriter writer(file);
     simulation.save_state(writer);
     file.close();
@@ -126,6 +127,7 @@ CheckpointInfo read_checkpoint_info(const std::string& path) {
   info.time = file.number_attribute("/checkpoint", "time_s");
   info.steps = static_cast<long long>(file.number_attribute("/checkpoint", "steps"));
   info.output_index = static_cast<int>(file.number_attribute("/checkpoint", "output_index"));
+  if (file.has_attribute("/checkpoint", "wall_s")) info.wall_seconds = file.number_attribute("/checkpoint", "wall_s");
   return info;
 }
 

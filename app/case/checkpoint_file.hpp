@@ -17,6 +17,9 @@ struct CheckpointInfo {
   long long steps = 0;
   int output_index = 0;        // the last output written before the checkpoint
   std::string preset_text;     // the preset as run (resume rebuilds the case from it)
+  // Wall seconds the run took to reach the checkpoint, over all its parts (resumes); negative
+  // where unknown (a checkpoint written before the attribute existed).
+  double wall_seconds = -1.0;
 };
 
 // Writes `path` (aside as path.tmp, fsync, rename, fsync of the folder). Returns the bytes written.

@@ -40,6 +40,8 @@ double summary_wall_seconds(const std::string& run_directory) {
   text << in.rdbuf();
   std::smatch match;
   const std::string s = text.str();
+  // A resumed case: the whole run's wall time where its checkpoint recorded the earlier parts.
+  if (std::regex_search(s, match, std::regex("\"total_wall_s\": *([-+0-9.eE]+)"))) return std::stod(match[1]);
   if (std::regex_search(s, match, std::regex("\"wall_s\": *([-+0-9.eE]+)"))) return std::stod(match[1]);
   return nan;
 }

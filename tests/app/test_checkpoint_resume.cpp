@@ -53,6 +53,15 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// A number of RUN_DIR/summary.json (fails the test when the key is missing).
+double summary_number(const fs::path& run_directory, const std::string& key) {
+  const std::string text = read(run_directory / "summary.json");
+  const std::size_t at = text.find("\"" + key + "\": ");
+  INFO(text);
+  REQUIRE(at != std::string::npos);
+  return std::stod(text.substr(at + key.size() + 4));
+}
+
 std::size_t lines(const fs::path& path) {
   const std::string text = read(path);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -184,8 +193,15 @@ TEST_CASE("run --resume after SIGTERM continues to the same bits on 1 and 2 thre
   }
   // Resuming a finished run to a later time continues it like a longer run.
   REQUIRE(run("run " + common + " --threads 2 --duration 1.5 --out " + (dir / "longer").string()).code == 0);
+  const double first_total = summary_number(dir / "reference", "total_wall_s");
   REQUIRE(run("run --resume " + (dir / "reference").string() + " --duration 1.5 --quiet --threads 2").code == 0);
   require_same_run(dir / "longer", dir / "reference");
+  // The summary's total wall time counts both parts (the checkpoint carries the first part's).
+  const double part = summary_number(dir / "reference", "wall_s");
+  const double total = summary_number(dir / "reference", "total_wall_s");
+  std::printf("wall time: first part %.3f s, resumed part %.3f s, total %.3f s\n", first_total, part, total);
+  CHECK(first_total > 0.0);
+  CHECK(total == Approx(first_total + part).margin(0.5));
 }
 
 TEST_CASE("SIGKILL at random moments: run.h5 stays readable and the run resumes to the same bits", "[slow]") {
