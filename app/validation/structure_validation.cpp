@@ -210,7 +210,7 @@ DrainRecord record_drain(const CaseConfig& config, bool quiet) {
 
 }  // namespace
 
-StructureValidation validate_slot_drain(const CaseConfig& config, bool quiet) {
+StructureValidation validate_slot_drain(const CaseConfig& config, bool quiet, double hold_duration_s) {
   const FlumeLayout layout = flume_layout(config);
   if (layout.water.size() < 2 || layout.walls.empty() || layout.walls.front().slots.slots.empty())
     throw std::runtime_error(config.case_info.name + ": the drain case needs a chamber behind a wall with slots");
@@ -266,8 +266,10 @@ StructureValidation validate_slot_drain(const CaseConfig& config, bool quiet) {
   // Porosity 0: the same tank holds its levels.
   CaseConfig solid = config;
   solid.structure.front_wall_porosity = 0.0;
+  if (hold_duration_s > 0.0) solid.time.duration_s = hold_duration_s;
   const DrainRecord held = record_drain(solid, true);
-  out.rows.push_back(make_row(name, "porosity 0: chamber level change (m)", "held", 0.0,
+  const std::string hold = "porosity 0: chamber level change over " + short_number(solid.time.duration_s) + " s (m)";
+  out.rows.push_back(make_row(name, hold, "held", 0.0,
                               held.chamber.back() - held.chamber.front(), 5e-4));
 
   ValidationFigure levels;

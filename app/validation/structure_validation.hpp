@@ -37,7 +37,8 @@ StructureValidation validate_two_level_plate(const CaseConfig& config, bool quie
 // unsteady orifice law to its record: C within 0.725 +- 17 % (0.60-0.85: the textbook range from
 // 0.61 for a sharp slot to 0.80 for a short tube where the jet reattaches, the top widened for
 // free-slip walls that take no friction in the slot), the fit's R^2 >= 0.9, the volume kept; then the
-// same tank with porosity 0 must hold its levels (0.5 mm).
-StructureValidation validate_slot_drain(const CaseConfig& config, bool quiet);
+// same tank with porosity 0 must hold its levels (0.5 mm) for `hold_duration_s` (negative: the
+// drain's time.duration_s).
+StructureValidation validate_slot_drain(const CaseConfig& config, bool quiet, double hold_duration_s = -1.0);
 
 }  // namespace flumelab

@@ -40,5 +40,6 @@ TEST_CASE("A plate without slots holds 0.6 m of water against 0.3 m: each face r
 TEST_CASE("A chamber filled higher than the sea drains through a slot by the orifice law, and with porosity 0 it holds",
           "[plates][slow]") {
   const CaseConfig config = load_preset(preset_directory() + "/validation-slot-drain.toml");
-  print_and_check(validate_slot_drain(config, true));
+  // The porosity-0 tank holds for 1 s here (validate: the drain's 3 s; measured there 1.2e-6 m).
+  print_and_check(validate_slot_drain(config, true, 1.0));
 }

@@ -92,7 +92,10 @@ TEST_CASE("Forty periods of the standing wave keep their antinodes and the water
 }
 
 TEST_CASE("Progressive wave on a beach: the paddle's height and its loss along the flume, shortened",
-          "[validation][waves][slow]") {
+          "[validation][waves][long]") {
+  // [long] (190 s, not in CI): in the slow tier the 2.2 case above judges the paddle's incident
+  // height and its decay per metre before the reflection arrives; judged in `flumelab validate
+  // --case progressive-wave` at dp = 0.01 m.
   CaseConfig config = load_preset(preset_directory() + "/validation-progressive-wave.toml");
   config.sph.dp_m = 0.02;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_progressive_wave";
