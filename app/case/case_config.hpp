@@ -36,7 +36,10 @@ struct WaterSection {
 };
 
 enum class WavemakerType { none, piston };
-enum class PaddleTheory { first, second };              // Biesel | + Madsen (1971) second harmonic
+enum class PaddleTheory { first, second };
+// The absorber's calibration on the paddle's own wave: never, always (an error where the flume has
+// no window for it), or wherever the window holds a whole period.
+enum class AbsorberCalibration { off, on, automatic };              // Biesel | + Madsen (1971) second harmonic
 enum class AbsorptionFilter { first_harmonic, broadband };
 
 // Piston wavemaker at x = 0 (replaces the left wall when type = piston).
@@ -52,6 +55,9 @@ struct WavemakerSection {
   bool absorption_near_field = true;  // take the paddle's near field out of the reading
   AbsorptionFilter absorption_filter = AbsorptionFilter::first_harmonic;
   Real drift_correction_periods = 4.0;    // time constant that pulls the paddle back to its mean position
+  // Calibrate the paddle's transfer on its own wave before the reflection returns (first-harmonic
+  // filter only; the window: absorber_calibration_window).
+  AbsorberCalibration absorption_calibration = AbsorberCalibration::automatic;
 };
 
 enum class StructureType { none, solid_caisson, perforated_caisson, double_perforated_caisson };

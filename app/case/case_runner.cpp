@@ -127,7 +127,8 @@ void remove_snapshots_after(const std::string& run_directory, int last_snapshot)
 }
 
 void write_summary_json(const RunDirectory& directory, const CaseConfig& config, const Simulation& simulation,
-                        const CaseRunResult& result, int threads, const ResumePoint* resume, RunOutputs* outputs) {
+                        const PistonWavemaker* paddle, const CaseRunResult& result, int threads,
+                        const ResumePoint* resume, RunOutputs* outputs) {
   const bool resumed = resume != nullptr;
   const auto& faces = simulation.solid_faces();
   const std::string path = directory.file("summary.json");
@@ -153,6 +154,11 @@ void write_summary_json(const RunDirectory& directory, const CaseConfig& config,
       out << (f ? ", " : "") << quoted_string(faces[f].name) << ": " << simulation.face_returns()[f];
     out << "}";
   }
+  // The absorber's calibrated transfer: the paddle's real wave at its gauge against the target's
+  // (design frequency; phase positive when the wave arrives late).
+  if (paddle && paddle->calibrated())
+    out << ", \"paddle_transfer\": {\"amplitude\": " << std::abs(paddle->transfer())
+        << ", \"phase_deg\": " << std::arg(paddle->transfer()) * 180.0 / M_PI << "}";
   if (outputs) outputs->write_summary(out);
   out << "}\n";
   out.flush();
@@ -256,7 +262,7 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
     directory.write_status("interrupted", message.str());
     return result;
   }
-  write_summary_json(directory, config, simulation, result, options.threads, resume, options.outputs);
+  write_summary_json(directory, config, simulation, flume.wavemaker(), result, options.threads, resume, options.outputs);
   directory.write_status("finished", "");
   const auto& faces = simulation.solid_faces();
   for (std::size_t f = 0; f < faces.size(); ++f)

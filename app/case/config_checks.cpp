@@ -143,6 +143,24 @@ std::vector<ConfigProblem> validate_config(const CaseConfig& config) {
                                                     format_number(water_end) + " m; allowed S <= " +
                                                     format_number(0.1 * water_end) +
                                                     " m (lower H or T, or lengthen the flume)"});
+    if (config.wavemaker.absorption_calibration == AbsorberCalibration::on) {
+      const std::string key = "wavemaker.absorption_calibration";
+      if (!config.wavemaker.absorption)
+        problems.push_back({key, "calibrates the absorber, and wavemaker.absorption is off; allowed: off or auto"});
+      else if (config.wavemaker.absorption_filter != AbsorptionFilter::first_harmonic)
+        problems.push_back({key, "needs wavemaker.absorption_filter = \"first-harmonic\" (the transfer is measured "
+                                 "at the design frequency); allowed: off or auto with \"broadband\""});
+      const CalibrationWindow window = absorber_calibration_window(config, water_end);
+      const Real start = window.start_s, end = window.end_s;
+      if (!window.usable(wave.period))
+        problems.push_back({key, "no whole period between the start ramp's end plus a period (" +
+                                     format_number(std::round(start * 100.0) / 100.0) +
+                                     " s) and two periods before the reflection returns (" +
+                                     format_number(std::round(end * 100.0) / 100.0) +
+                                     " s): the structure is too close to the paddle for T = " +
+                                     format_number(wave.period) +
+                                     " s; allowed: off or auto, or a shorter ramp or a longer flume"});
+    }
   }
 
   // Probes: names unique, placed where they can measure.

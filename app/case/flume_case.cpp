@@ -23,6 +23,26 @@ PistonSettings piston_settings(const CaseConfig& c) {
   return s;
 }
 
+CalibrationWindow absorber_calibration_window(const CaseConfig& config, double water_end_x) {
+  const LinearWave w =
+      make_linear_wave(config.wavemaker.period_s, config.wavemaker.height_m, config.water.depth_m, config.physics.gravity_m_s2);
+  CalibrationWindow window;
+  window.start_s = (config.wavemaker.ramp_periods + 1.0) * w.period;
+  window.end_s = 2.0 * (water_end_x - config.wavemaker.absorption_gauge_offset_m) / w.group_speed - 2.0 * w.period;
+  if (config.wavemaker.generation_periods > 0.0)
+    window.end_s = std::min(window.end_s, config.wavemaker.generation_periods * w.period);
+  return window;
+}
+
+bool calibrates_absorber(const CaseConfig& config, double water_end_x) {
+  const WavemakerSection& m = config.wavemaker;
+  if (m.type != WavemakerType::piston || !m.absorption || m.absorption_calibration == AbsorberCalibration::off ||
+      m.absorption_filter != AbsorptionFilter::first_harmonic)
+    return false;
+  return m.absorption_calibration == AbsorberCalibration::on ||
+         absorber_calibration_window(config, water_end_x).usable(m.period_s);
+}
+
 double wavemaker_excursion(const CaseConfig& config) {
   if (config.wavemaker.type != WavemakerType::piston) return 0.0;
   return PistonWavemaker(piston_settings(config), nullptr).largest_excursion();
@@ -96,7 +116,13 @@ FlumeCase::FlumeCase(const CaseConfig& config, Parts parts)
     auto gauge = [scan, offset](const Simulation& simulation, double paddle_x) {
       return surface_elevation(simulation, paddle_x + offset, scan);
     };
-    simulation_.set_body_motion(body_index("paddle"), std::make_unique<PistonWavemaker>(piston_settings(config), gauge));
+    PistonSettings settings = piston_settings(config);
+    if (calibrates_absorber(config, layout_.open_water_end_x)) {
+      const CalibrationWindow window = absorber_calibration_window(config, layout_.open_water_end_x);
+      settings.calibration_start = window.start_s;
+      settings.calibration_end = window.end_s;
+    }
+    simulation_.set_body_motion(body_index("paddle"), std::make_unique<PistonWavemaker>(settings, gauge));
   }
 }
 

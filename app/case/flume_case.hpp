@@ -45,6 +45,20 @@ PistonSettings piston_settings(const CaseConfig& config);
 // Largest paddle excursion |X| the geometry must allow for (0 without a wavemaker).
 double wavemaker_excursion(const CaseConfig& config);
 
+// The absorber calibration's window (s): from a period after the start ramp until two periods
+// before the structure's reflection of the train's front can be back at the paddle's gauge (the
+// group speed over the way there and back; `water_end_x` the structure's face), and not after the
+// paddle stops making waves. Empty (end <= start) where it holds no whole period.
+struct CalibrationWindow {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  bool usable(double period) const { return end_s - start_s >= period; }
+};
+CalibrationWindow absorber_calibration_window(const CaseConfig& config, double water_end_x);
+// Whether this case calibrates its absorber ("on", or "auto" with a window; absorption on,
+// first-harmonic filter).
+bool calibrates_absorber(const CaseConfig& config, double water_end_x);
+
 // How the case's wave gauges scan for the free surface: still-water level, up to the higher of the
 // tank's walls and twice the depth.
 SurfaceScan surface_scan(const CaseConfig& config, double scan_from_z = 0.0);

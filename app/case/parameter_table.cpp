@@ -255,6 +255,14 @@ std::vector<ParameterSpec> make_table() {
           "paddle (regular waves; the standing wave's bound harmonics and set-up at the gauge make no paddle motion); "
           "broadband: all of it less its two-period mean",
           [](C& c) -> AbsorptionFilter& { return c.wavemaker.absorption_filter; }),
+      choice<C, AbsorberCalibration>(
+          "wavemaker.absorption_calibration", "Absorber calibration",
+          {{"off", AbsorberCalibration::off}, {"on", AbsorberCalibration::on}, {"auto", AbsorberCalibration::automatic}},
+          "on: from a period after the start ramp until two periods before the structure's reflection can return, "
+          "the absorber is held off and the paddle's real transfer at the design frequency (its gauge's reading "
+          "against the target wave, amplitude and phase) is measured; afterwards the absorber uses it "
+          "(first-harmonic filter only). auto: on where that window holds a whole period, else off",
+          [](C& c) -> AbsorberCalibration& { return c.wavemaker.absorption_calibration; }),
       number<C>("wavemaker.drift_correction_periods", "Drift correction", "periods", 0.5, 100.0,
                 "time constant pulling the absorbing paddle back to its mean position",
                 [](C& c) -> Real& { return c.wavemaker.drift_correction_periods; }),

@@ -43,6 +43,25 @@ PistonWavemaker::PistonWavemaker(PistonSettings settings, AbsorptionGauge gauge)
     near_field_gain_second_ =
         piston_near_field_gain(make_linear_wave(0.5 * w.period, w.height, w.depth, w.gravity), offset);
   }
+  // Whole periods only: a steady wave's projections on cos and sin then have no cross terms.
+  const double period = settings_.wave.period;
+  const double whole = std::floor((settings_.calibration_end - settings_.calibration_start) / period);
+  if (settings_.absorption && settings_.filter == PistonSettings::Filter::FirstHarmonic && whole >= 1.0)
+    calibration_end_ = settings_.calibration_start + whole * period;
+}
+
+bool PistonWavemaker::calibrating(double t) const {
+  return calibration_end_ > 0.0 && !calibrated_ && t <= calibration_end_;
+}
+
+void PistonWavemaker::accumulate_calibration(double t, double reflected, double target) {
+  if (t < settings_.calibration_start) return;
+  const double c = std::cos(omega_ * t), s = std::sin(omega_ * t);
+  const double now[4] = {reflected * c, reflected * s, target * c, target * s};
+  if (calibration_time_ >= 0.0)
+    for (int k = 0; k < 4; ++k) calibration_sum_[k] += 0.5 * (calibration_last_[k] + now[k]) * (t - calibration_time_);
+  for (int k = 0; k < 4; ++k) calibration_last_[k] = now[k];
+  calibration_time_ = t;
 }
 
 double PistonWavemaker::near_field_elevation(double t, double correction) const {
@@ -171,7 +190,33 @@ void PistonWavemaker::advance(Real t, const std::function<double(double)>& measu
   // read as if it were zero, a 0.05 m offset at kd = 2.5 sends back 16 % of the returning wave.
   if (!readings_.holds(t - travel_time_)) return;  // no reading old enough yet
   const double reading = readings_.at(t - travel_time_);
-  const double reflected = reading - target_elevation(t - 2.0 * travel_time_);
+  const double target = target_elevation(t - 2.0 * travel_time_);
+  double reflected = reading - target;
+  if (calibrating(t)) {
+    // Only the paddle's own wave at the gauge: what the reading differs from the target by is the
+    // paddle's transfer error, not a reflected wave. The absorber waits; the drift spring acts.
+    accumulate_calibration(t, reflected, target);
+    last_reflected_ = reflected;
+    last_reflected_absorbed_ = 0.0;
+    absorption_velocities_.add(t, 0.0);
+    correction_drift_ = correction_mean_.add(t, correction_displacement_, period);
+    correction_velocity_ = -correction_drift_ / (settings_.drift_correction_periods * period);
+    return;
+  }
+  if (calibration_end_ > 0.0 && !calibrated_) {
+    // transfer = P(reading) / P(target) = 1 + P(reflected) / P(target), P(x) = integral x e^{i w t}.
+    const std::complex<double> target_phasor(calibration_sum_[2], calibration_sum_[3]);
+    if (std::abs(target_phasor) > 0.0)
+      transfer_ = 1.0 + std::complex<double>(calibration_sum_[0], calibration_sum_[1]) / target_phasor;
+    calibrated_ = true;
+  }
+  if (calibrated_) {
+    // The target's design-frequency part times (transfer - 1): the rest of the paddle's own wave.
+    const std::complex<double> error = transfer_ - 1.0;
+    const double phase = omega_ * (t - 2.0 * travel_time_);
+    reflected -= ramp(t - 2.0 * travel_time_) * 0.5 * settings_.wave.height *
+                 (error.real() * std::cos(phase) + error.imag() * std::sin(phase));
+  }
   // Only the oscillating part is a reflected wave. The mean (the standing wave's set-up at the
   // gauge, a few mm in the section 2.2 case) would otherwise hold the paddle back by
   // gain x mean x drift time: 5 cm at dp = 0.02 m, which lowered the water in the flume by
@@ -202,7 +247,11 @@ double PistonWavemaker::filtered_reflection(double t, double reflected) {
     const double c = std::cos(omega_ * t), s = std::sin(omega_ * t);
     const double a = reflected_cosine_.add(t, reflected * c, period);
     const double b = reflected_sine_.add(t, reflected * s, period);
-    return 2.0 * (a * c + b * s);
+    // Divided by the calibrated transfer (1 without calibration): the paddle's correction makes
+    // its wave through the same transfer as its target motion.
+    if (!calibrated_) return 2.0 * (a * c + b * s);
+    const std::complex<double> part = std::complex<double>(a, b) / transfer_;
+    return 2.0 * (part.real() * c + part.imag() * s);
   }
   // A moving average over exactly one period taken twice (a triangular window of two periods)
   // passes no harmonic of the design wave and is smooth. It still feeds a little of the loop's fast
@@ -270,6 +319,12 @@ void PistonWavemaker::save_state(StateWriter& archive, const std::string& prefix
   reflected_cosine_.save_state(archive, prefix + "reflected_cosine");
   reflected_sine_.save_state(archive, prefix + "reflected_sine");
   correction_mean_.save_state(archive, prefix + "correction_mean");
+  if (calibration_end_ > 0.0)
+    archive.write_array(prefix + "calibration",
+                        std::vector<double>{calibration_time_, calibration_last_[0], calibration_last_[1],
+                                            calibration_last_[2], calibration_last_[3], calibration_sum_[0],
+                                            calibration_sum_[1], calibration_sum_[2], calibration_sum_[3],
+                                            transfer_.real(), transfer_.imag(), calibrated_ ? 1.0 : 0.0});
 }
 
 void PistonWavemaker::load_state(const StateReader& archive, const std::string& prefix) {
@@ -290,6 +345,15 @@ void PistonWavemaker::load_state(const StateReader& archive, const std::string& 
   reflected_cosine_.load_state(archive, prefix + "reflected_cosine");
   reflected_sine_.load_state(archive, prefix + "reflected_sine");
   correction_mean_.load_state(archive, prefix + "correction_mean");
+  if (calibration_end_ > 0.0) {
+    std::vector<double> k;
+    archive.read_array(prefix + "calibration", k, 12);
+    calibration_time_ = k[0];
+    for (int i = 0; i < 4; ++i) calibration_last_[i] = k[1 + i];
+    for (int i = 0; i < 4; ++i) calibration_sum_[i] = k[5 + i];
+    transfer_ = {k[9], k[10]};
+    calibrated_ = k[11] != 0.0;
+  }
 }
 
 }  // namespace flumelab

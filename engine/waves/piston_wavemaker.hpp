@@ -8,6 +8,7 @@
 #include "engine/sph/body_motion.hpp"
 #include "engine/waves/linear_wave_theory.hpp"
 
+#include <complex>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -34,6 +35,15 @@ struct PistonSettings {
   // Broadband: all of it less its two-period mean.
   enum class Filter { FirstHarmonic, Broadband };
   Filter filter = Filter::FirstHarmonic;
+  // In-situ calibration of the paddle's transfer at the design frequency (FirstHarmonic only).
+  // From calibration_start to calibration_end (s), while only the paddle's own wave passes its
+  // gauge, the absorber is held off and the gauge's design-frequency part is compared with the
+  // target's: their complex ratio is the transfer the paddle really has (amplitude and phase).
+  // Afterwards the reflected-wave estimate is the reading less the target times that transfer,
+  // and the correction is divided by it, so a paddle that makes 5 % less than Biesel's wave no
+  // longer reads that shortfall as a reflected wave. calibration_end <= calibration_start: none.
+  double calibration_start = 0.0;
+  double calibration_end = 0.0;
 };
 
 // Mean of a sampled signal over exactly the last `window` seconds (trapezoids, the window's start
@@ -107,6 +117,10 @@ class PistonWavemaker : public BodyMotion {
   double reflected_estimate() const { return last_reflected_; }
   double reflected_absorbed() const { return last_reflected_absorbed_; }
   double largest_excursion() const;   // bound on |X| for the geometry (with absorption margin)
+  // The calibrated transfer (gauge's design-frequency part over the target's, complex; phase
+  // positive for a wave arriving late); 1 until the calibration window has closed.
+  std::complex<double> transfer() const { return transfer_; }
+  bool calibrated() const { return calibrated_; }
 
  private:
   double ramp(double time) const;
@@ -119,6 +133,9 @@ class PistonWavemaker : public BodyMotion {
   double near_field_elevation(double time, double correction) const;
   // The part of the reflected-wave estimate (at `time`) that drives the correction (settings' filter).
   double filtered_reflection(double time, double reflected);
+  // Whether the calibration window is open at `time` (whole periods from calibration_start).
+  bool calibrating(double time) const;
+  void accumulate_calibration(double time, double reflected, double target);
 
   PistonSettings settings_;
   AbsorptionGauge gauge_;
@@ -140,6 +157,14 @@ class PistonWavemaker : public BodyMotion {
   RunningMean reflected_cosine_;      // one-period means of the estimate times cos wt and sin wt:
   RunningMean reflected_sine_;        // its design-frequency part (Filter::FirstHarmonic)
   RunningMean correction_mean_;       // one-period mean of the correction's displacement: its drift
+  // Calibration: integrals over the window of the reflected estimate and of the target, times
+  // cos wt and sin wt (trapezoids from the previous sample), and the transfer they give.
+  double calibration_end_ = 0.0;      // calibration_start + whole periods (0: no calibration)
+  double calibration_time_ = -1.0;    // time of the last accumulated sample (< 0: none yet)
+  double calibration_last_[4] = {0.0, 0.0, 0.0, 0.0};
+  double calibration_sum_[4] = {0.0, 0.0, 0.0, 0.0};
+  std::complex<double> transfer_{1.0, 0.0};
+  bool calibrated_ = false;
   double last_reading_ = std::numeric_limits<double>::quiet_NaN();
   double last_near_field_ = std::numeric_limits<double>::quiet_NaN();
   double last_reflected_ = std::numeric_limits<double>::quiet_NaN();

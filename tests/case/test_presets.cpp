@@ -2,6 +2,8 @@
 #include "app/case/preset_file.hpp"
 #include "app/validation/validation_cases.hpp"
 #include "app/case/parameters.hpp"
+#include "app/case/flume_case.hpp"
+#include "app/case/flume_layout.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -177,4 +179,35 @@ TEST_CASE("A run too short for the automatic analysis window is warned about, na
   CHECK(warnings[0].find("need at least 18.0 s") != std::string::npos);
   config.analysis.window_start_s = 8.0;  // an explicit window is the user's choice
   CHECK(duration_warnings(config).empty());
+}
+
+TEST_CASE("The absorber's calibration window closes before the structure's reflection can return", "[presets]") {
+  // The 2.2 flume: face 3.5 m from the paddle, gauge 0.05 m in front of it, T = 0.8 s, group speed
+  // 0.655 m/s: the front's reflection is back at the gauge after 2 x 3.45 / 0.655 = 10.5 s; the
+  // window runs from the 1.6 s ramp plus a period to two periods before that.
+  CaseConfig config = load_preset(preset_directory() + "/validation-standing-wave.toml");
+  const double face = flume_layout(config).open_water_end_x;
+  const CalibrationWindow window = absorber_calibration_window(config, face);
+  const double group_speed = make_linear_wave(0.8, 0.08, 0.4).group_speed;
+  std::printf("2.2 flume: calibration window %.3f-%.3f s (face %.3f m, group speed %.4f m/s)\n", window.start_s,
+              window.end_s, face, group_speed);
+  CHECK(window.start_s == Approx(2.4));
+  CHECK(window.end_s == Approx(2.0 * (face - 0.05) / group_speed - 1.6));
+  CHECK(window.end_s < 2.0 * (face - 0.05) / group_speed - 1.5);  // well before the reflection
+  config.wavemaker.absorption_calibration = AbsorberCalibration::automatic;
+  CHECK(calibrates_absorber(config, face));
+  config.wavemaker.absorption_calibration = AbsorberCalibration::off;
+  CHECK_FALSE(calibrates_absorber(config, face));
+  // A ramp of 10 periods leaves no whole period: auto falls back to none, on is refused.
+  config.wavemaker.ramp_periods = 10.0;
+  config.wavemaker.absorption_calibration = AbsorberCalibration::automatic;
+  CHECK_FALSE(calibrates_absorber(config, face));
+  config.wavemaker.absorption_calibration = AbsorberCalibration::on;
+  const auto problems = validate_config(config);
+  CHECK(std::any_of(problems.begin(), problems.end(),
+                    [](const ConfigProblem& p) { return p.key == "wavemaker.absorption_calibration"; }));
+  // A train shorter than the window ends it where the paddle stops.
+  config.wavemaker.ramp_periods = 2.0;
+  config.wavemaker.generation_periods = 6.0;
+  CHECK(absorber_calibration_window(config, face).end_s == Approx(4.8));
 }

@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <complex>
 #include <cstdio>
 #include <utility>
 #include <vector>
@@ -301,3 +303,88 @@ TEST_CASE("Piston near field: mass conservation and decay away from the paddle",
   REQUIRE_THROWS_AS(piston_near_field_gain(w, -0.01), std::invalid_argument);
 }
 
+
+namespace {
+
+// The linear flume model of `rereflection` with a paddle whose transfer is not Biesel's: its wave
+// at the face is `efficiency` times the nominal one (U/G), `lag` seconds late. The returning wave
+// (40 % of the incident) builds up from t = 8 s; the calibration window, when asked for, is
+// 2.4-6.4 s. Returns the largest |outgoing - the paddle's own incident wave| over the last five of
+// 26 s, over the returning wave's amplitude; `transfer` receives the calibrated transfer.
+double rereflection_with_transfer(double efficiency, double lag, bool calibrate, std::complex<double>* transfer) {
+  PistonSettings s;
+  s.wave = make_linear_wave(0.8, 0.08, 0.4);
+  s.ramp_periods = 2.0;
+  s.gauge_offset = 0.05;
+  s.near_field_correction = false;
+  if (calibrate) {
+    s.calibration_start = 2.4;
+    s.calibration_end = 6.4;
+  }
+  const double gain = s.wave.angular_frequency / piston_height_to_stroke(s.wave.kd());
+  const double tau = s.gauge_offset / s.wave.phase_speed, w = s.wave.angular_frequency;
+  const double returning = 0.4 * 0.5 * s.wave.height;
+  auto reflected = [&](double t) {
+    const double build = std::clamp((t - 8.0) / (2.0 * s.wave.period), 0.0, 1.0);
+    return returning * 0.5 * (1.0 - std::cos(M_PI * build)) * std::cos(w * t + 0.7);
+  };
+  // (time, paddle velocity, target-only velocity) and the interpolated value of a column at a time.
+  std::vector<std::array<double, 3>> history;
+  auto at = [&](double t, int column) {
+    if (history.empty() || t <= history.front()[0]) return 0.0;
+    auto it = std::lower_bound(history.begin(), history.end(), t,
+                               [](const std::array<double, 3>& h, double x) { return h[0] < x; });
+    if (it == history.end()) return history.back()[column];
+    const auto& b = *it;
+    const auto& a = *(it - 1);
+    return a[column] + (b[column] - a[column]) * (t - a[0]) / (b[0] - a[0]);
+  };
+  auto outgoing = [&](double t) { return efficiency * at(t - lag, 1) / gain + reflected(t); };
+  double now = 0.0;
+  auto measure = [&](double) { return outgoing(now - tau) + reflected(now + tau); };
+  PistonWavemaker paddle(s, nullptr);
+  PistonSettings still = s;
+  still.absorption = false;
+  const PistonWavemaker target_only(still, nullptr);
+  const double dt = 2e-4;
+  double worst = 0.0;
+  for (int k = 1; now < 26.0; ++k) {
+    now = k * dt;
+    paddle.advance(now, measure);
+    history.push_back({now, paddle.velocity(now).x(), target_only.velocity(now).x()});
+    if (now > 26.0 - 5 * s.wave.period) {
+      const double own = efficiency * at(now - lag, 2) / gain;
+      worst = std::max(worst, std::abs(outgoing(now) - own));
+    }
+  }
+  if (transfer) *transfer = paddle.transfer();
+  return worst / returning;
+}
+
+}  // namespace
+
+TEST_CASE("Absorption calibrated on the paddle's own wave re-reflects almost nothing", "[wavemaker]") {
+  // A paddle making 5 % less than Biesel's wave, 15 ms late (6.75 degrees at T = 0.8 s), as the
+  // SPH paddle of the 2.2 flume does in amplitude: uncalibrated, the absorber reads the shortfall
+  // as a reflected wave and sends back part of the returning one; calibrated in the window before
+  // the reflection arrives, it measures the transfer and absorbs as the exact paddle does.
+  const double efficiency = 0.95, lag = 0.015;
+  std::complex<double> measured;
+  const double exact = rereflection_with_transfer(1.0, 0.0, false, nullptr);
+  const double plain = rereflection_with_transfer(efficiency, lag, false, nullptr);
+  const double calibrated = rereflection_with_transfer(efficiency, lag, true, &measured);
+  const double phase = 2.0 * M_PI * lag / 0.8;
+  std::printf("re-reflection with a paddle at 0.95 of Biesel, 15 ms late: exact paddle %.4f, uncalibrated %.4f, "
+              "calibrated %.4f; transfer %.4f at %.2f deg (true %.4f at %.2f deg)\n",
+              exact, plain, calibrated, std::abs(measured), std::arg(measured) * 180.0 / M_PI, efficiency,
+              phase * 180.0 / M_PI);
+  CHECK(exact < 0.005);
+  CHECK(plain > 0.03);  // the error the calibration removes
+  CHECK(calibrated < 0.005);
+  CHECK(std::abs(measured) == Approx(efficiency).margin(0.002));
+  CHECK(std::arg(measured) == Approx(phase).margin(0.002));
+  // Without a window (the structure too close) nothing is calibrated: the transfer stays 1.
+  std::complex<double> none;
+  rereflection_with_transfer(efficiency, lag, false, &none);
+  CHECK(none == std::complex<double>(1.0, 0.0));
+}
