@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace flumelab {
@@ -51,6 +52,22 @@ void style_axis(vtkAxis* axis, const std::string& title, int font_size,
   }
 }
 
+// Where no y range is given and a legend is drawn: the data's range with a quarter of it added on
+// top, so the legend in the top right corner covers no point (fig8's largest pressure sat under it).
+std::optional<std::array<double, 2>> legend_headroom_range(const std::vector<ChartSeries>& series, bool legend) {
+  if (!legend || series.empty()) return std::nullopt;
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const ChartSeries& s : series)
+    for (double y : s.y)
+      if (std::isfinite(y)) {
+        low = std::min(low, y);
+        high = std::max(high, y);
+      }
+  if (!(high >= low)) return std::nullopt;
+  const double span = high > low ? high - low : std::max(1.0, std::abs(high));
+  return std::array<double, 2>{low - 0.05 * span, high + 0.25 * span};
+}
+
 }  // namespace
 
 RgbColour chart_palette_colour(std::size_t index) {
@@ -80,7 +97,8 @@ RgbImage render_chart(const std::vector<ChartSeries>& series, const ChartOptions
     chart->SetTitle(options.title);
     style_text(chart->GetTitleProperties(), std::max(12, static_cast<int>(std::lround(0.034 * options.height))), true);
     style_axis(chart->GetAxis(vtkAxis::BOTTOM), options.x_title, font_size, options.x_range);
-    style_axis(chart->GetAxis(vtkAxis::LEFT), options.y_title, font_size, options.y_range);
+    style_axis(chart->GetAxis(vtkAxis::LEFT), options.y_title, font_size,
+               options.y_range ? options.y_range : legend_headroom_range(series, options.legend));
     chart->SetShowLegend(options.legend && !series.empty());
     style_text(chart->GetLegend()->GetLabelProperties(), font_size, false);
 

@@ -88,3 +88,33 @@ TEST_CASE("chart options: fixed ranges, points style and input checks", "[render
   broken.y = {0.0};
   CHECK_THROWS_AS(render_chart({broken}, options), std::invalid_argument);
 }
+
+TEST_CASE("the legend leaves room: a point in the top right corner stays visible", "[render][chart]") {
+  // Figure 8's chart (stop 33's sweep, the same data and markers as plot-sweep) hid its largest
+  // pressure under the legend. A fitted y axis now has headroom above the data: the top-right
+  // point shows as many of its pixels as the same point drawn below the others (0.2 kPa).
+  auto marker_pixels = [](double last_y) {
+    ChartSeries high;
+    high.name = "p_swl max, T = 1";
+    high.x = {0.052, 0.065, 0.078};
+    high.y = {0.430, 0.505, last_y};
+    high.style = SeriesStyle::points;
+    high.line_width = 8.0;
+    high.colour = RgbColour{0.8, 0.1, 0.1};
+    ChartSeries low;
+    low.name = "p_swl min, T = 1";
+    low.x = high.x;
+    low.y = {-0.021, -0.069, -0.028};
+    low.style = SeriesStyle::points;
+    low.line_width = 5.0;
+    ChartOptions options;
+    options.title = "Figure 8: wave pressure at the still-water level against H_over_L";
+    options.x_title = "H_over_L";
+    options.y_title = "p (kPa)";
+    return pixels_near(render_chart({high, low}, options), *high.colour, 12);
+  };
+  const std::size_t corner = marker_pixels(0.671), middle = marker_pixels(0.2);
+  std::printf("legend headroom: red marker pixels with the last point at the top %zu, below the others %zu\n", corner,
+              middle);
+  CHECK(corner > 0.9 * middle);
+}
