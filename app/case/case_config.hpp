@@ -36,10 +36,10 @@ struct WaterSection {
 };
 
 enum class WavemakerType { none, piston };
-enum class PaddleTheory { first, second };
+enum class PaddleTheory { first, second };              // Biesel | + Madsen (1971) second harmonic
 // The absorber's calibration on the paddle's own wave: never, always (an error where the flume has
 // no window for it), or wherever the window holds a whole period.
-enum class AbsorberCalibration { off, on, automatic };              // Biesel | + Madsen (1971) second harmonic
+enum class AbsorberCalibration { off, on, automatic };
 enum class AbsorptionFilter { first_harmonic, broadband };
 
 // Piston wavemaker at x = 0 (replaces the left wall when type = piston).
