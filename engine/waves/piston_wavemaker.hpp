@@ -41,7 +41,7 @@ struct PistonSettings {
   // target's: their complex ratio is the transfer the paddle really has (amplitude and phase).
   // Afterwards the reflected-wave estimate is the reading less the target times that transfer,
   // and the correction is divided by it, so a paddle that makes 5 % less than Biesel's wave no
-  // longer reads that shortfall as a reflected wave. calibration_end <= calibration_start: none.
+  // longer reads that shortfall as a reflected wave. A window under one whole period: none.
   double calibration_start = 0.0;
   double calibration_end = 0.0;
 };
