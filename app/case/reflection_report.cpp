@@ -7,6 +7,7 @@
 #include "app/case/preset_file.hpp"
 #include "app/case/probe_series.hpp"
 #include "app/case/probe_tables.hpp"
+#include "app/case/run_directory.hpp"
 
 #include "engine/analysis/record_statistics.hpp"
 #include "engine/waves/linear_wave_theory.hpp"
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
 namespace flumelab {
@@ -50,6 +52,20 @@ std::vector<double> paddle_reflected_heights(const std::string& run_directory, c
     }
   }
   return heights;
+}
+
+// summary.json's "paddle_transfer": {"amplitude": A, "phase_deg": P}; false where the run has none
+// (an uncalibrated absorber, or a run still going).
+bool read_paddle_transfer(const std::string& run_directory, double& amplitude, double& phase_deg) {
+  if (!std::filesystem::is_regular_file(run_directory + "/summary.json")) return false;
+  const std::string summary = read_run_file(run_directory, "summary.json");
+  std::smatch match;
+  const std::regex pattern(
+      "\"paddle_transfer\": *\\{\"amplitude\": *([-+0-9.eE]+), *\"phase_deg\": *([-+0-9.eE]+)\\}");
+  if (!std::regex_search(summary, match, pattern)) return false;
+  amplitude = std::stod(match[1]);
+  phase_deg = std::stod(match[2]);
+  return true;
 }
 
 }  // namespace
@@ -160,6 +176,7 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
       report.wall_pressures.push_back(row);
     }
   }
+  read_paddle_transfer(run_directory, report.paddle_transfer_amplitude, report.paddle_transfer_phase_deg);
   if (periods_per_window > 0) {
     if (records.size() < 2) throw std::runtime_error("the time-resolved separation needs two wave gauges");
     report.periods_per_window = periods_per_window;
@@ -228,6 +245,13 @@ std::string format_reflection_report(const ReflectionReport& report) {
   if (report.has_two_gauge) describe(out, "Goda & Suzuki (2 gauges)", report.two_gauge);
   if (report.has_three_gauge) describe(out, "Mansard & Funke (3 gauges)", report.three_gauge);
   out << format_design_model(report.design_model);
+  if (std::isfinite(report.paddle_transfer_amplitude)) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "paddle transfer (absorber calibration): %.4f of the target wave at the gauge, %.2f deg late\n",
+                  report.paddle_transfer_amplitude, report.paddle_transfer_phase_deg);
+    out << line;
+  }
   if (!report.wall_pressures.empty()) {
     char line[200];
     std::snprintf(line, sizeof line, "wave pressure on the faces over %.2f-%.2f s (phase-averaged, less the still water's):\n",
@@ -291,7 +315,12 @@ std::string format_reflection_json(const ReflectionReport& report) {
     else out << "null";
     out << "}";
   }
-  out << "]";
+  out << "], \"paddle_transfer\": ";
+  if (std::isfinite(report.paddle_transfer_amplitude))
+    out << "{\"amplitude\": " << report.paddle_transfer_amplitude << ", \"phase_deg\": " << report.paddle_transfer_phase_deg
+        << "}";
+  else
+    out << "null";
   if (report.periods_per_window > 0) {
     out << ", \"periods_per_window\": " << report.periods_per_window << ", \"windows\": [";
     for (std::size_t k = 0; k < report.windows.size(); ++k) {

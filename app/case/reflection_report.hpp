@@ -6,6 +6,7 @@
 #include "app/case/design_model.hpp"
 #include "app/case/probe_series.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct ReflectionReport {
   // else the preset's H).
   CaseDesignModel design_model;
   std::vector<WallPressureRow> wall_pressures;
+  // The absorber's calibrated paddle transfer from summary.json (amplitude and phase in degrees,
+  // positive when the paddle's wave arrives late); NaN where the run's absorber was not calibrated.
+  double paddle_transfer_amplitude = std::nan("");
+  double paddle_transfer_phase_deg = std::nan("");
   // What the separation used: the settings (window as requested) and the gauges' records.
   ReflectionSettings settings;
   std::vector<GaugeRecord> records;

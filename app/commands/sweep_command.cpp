@@ -48,7 +48,8 @@ std::string case_directory(const std::string& out, const SweepCase& c) { return 
 std::string case_state(const std::string& out, const SweepCase& c) {
   const std::string directory = case_directory(out, c);
   if (!fs::exists(directory + "/preset.toml")) return "absent";
-  // Compared as configs, so a run written before a key was added to the table still counts; the
+  // Compared as configs, so a run written before a key was added to the table still counts where
+  // that key's default is what it ran (preset_difference names the key where it is not); the
   // checkpoint interval changes when the state is saved, never the result, so it is not compared.
   try {
     CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
@@ -76,6 +77,41 @@ std::string plan_text(const SweepPlan& plan) {
   return out.str();
 }
 
+// The first key whose value differs between the preset a case's directory ran and this sweep's
+// (as `section.key: X there, Y in this sweep`), so that a user sees what is in the way. A run
+// written before a key existed reads that key's default.
+std::string preset_difference(const std::string& out, const SweepCase& c) {
+  const std::string directory = case_directory(out, c);
+  std::string ran_text;
+  try {
+    CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
+    ran.time.checkpoint_interval_s = c.config.time.checkpoint_interval_s;
+    ran_text = write_preset(ran);
+  } catch (const std::exception& e) {
+    return std::string("its preset.toml does not load: ") + e.what();
+  }
+  std::istringstream there(ran_text), here(write_preset(c.config));
+  std::string a, b, section;
+  auto value = [](const std::string& line) {
+    const std::size_t equals = line.find('='), comment = line.find("  #");
+    std::string v = line.substr(equals + 1, comment == std::string::npos ? std::string::npos : comment - equals - 1);
+    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.erase(v.begin());
+    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
+    return v;
+  };
+  while (std::getline(there, a) && std::getline(here, b)) {
+    if (!a.empty() && a.front() == '[') section = a.substr(a.find_first_not_of('['), a.find(']') - a.find_first_not_of('['));
+    if (a == b) continue;
+    const std::size_t equals = a.find('=');
+    if (equals == std::string::npos || equals != b.find('=') || a.compare(0, equals, b, 0, equals) != 0)
+      return "the presets differ at '" + a + "' there against '" + b + "' in this sweep";
+    std::string key = a.substr(0, equals);
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    return "key '" + section + "." + key + "' is " + value(a) + " there, " + value(b) + " in this sweep";
+  }
+  return "the presets differ in length";
+}
+
 // Prepares DIR: new or empty, or a sweep directory whose cases (those already there) ran the same
 // presets. Throws PresetError (exit 2) otherwise, naming what is in the way.
 void prepare_directory(const std::string& out, const SweepPlan& plan, const std::vector<const SweepCase*>& cases) {
@@ -87,7 +123,9 @@ void prepare_directory(const std::string& out, const SweepPlan& plan, const std:
     for (const SweepCase* c : cases)
       if (case_state(out, *c) == "foreign")
         throw PresetError("--out " + out + ": " + c->name + " there ran a different preset than this sweep's " +
-                          c->name + " (another sweep file, --dp, --duration or --set); choose a new --out");
+                          c->name + " (" + preset_difference(out, *c) +
+                          "; another sweep file, --dp, --duration or --set); choose a new --out, or the --set that "
+                          "gives the case's value");
   }
   fs::create_directories(out + "/cases", error);
   if (error) throw PresetError("--out " + out + ": cannot create the directory (" + error.message() + ")");

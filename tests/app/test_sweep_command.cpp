@@ -98,6 +98,10 @@ TEST_CASE("sweep: a grid two at a time, resumed, a killed case continued from it
   CHECK(analyzed.output.find("\"wall_pressure\": [{\"probe\": \"P_front_seaward\", \"face\": \"front-wall.seaward\"") !=
         std::string::npos);
   CHECK(analyzed.output.find("\"model_amplitude_Pa\": null") == std::string::npos);
+  // ... and the absorber's calibrated transfer where summary.json has one (null where it has none).
+  const bool calibrated = read(out / "cases" / "case-0001" / "summary.json").find("\"paddle_transfer\": {") != std::string::npos;
+  CHECK(analyzed.output.find(calibrated ? "\"paddle_transfer\": {\"amplitude\": " : "\"paddle_transfer\": null") !=
+        std::string::npos);
   // A case a kill left running is run again, the others are kept.
   std::ofstream(out / "cases" / "case-0003" / "status.json") << "{\"status\": \"running\", \"message\": \"\"}\n";
   const auto resumed = run("sweep " + tiny_sweep + " --out " + out.string());
@@ -121,6 +125,9 @@ TEST_CASE("sweep: a grid two at a time, resumed, a killed case continued from it
   const auto other = run("sweep " + tiny_sweep + " --out " + out.string() + " --set wavemaker.height_m=0.025");
   CHECK(other.code == 2);
   CHECK(other.output.find("ran a different preset") != std::string::npos);
+  INFO(other.output);
+  CHECK(other.output.find("key 'wavemaker.height_m' is ") != std::string::npos);
+  CHECK(other.output.find(", 0.025 in this sweep") != std::string::npos);
   // A folder of the user's is not a sweep directory.
   const fs::path mine = scratch("sweep-mine");
   std::ofstream(mine / "notes.txt") << "mine\n";
