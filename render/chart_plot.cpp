@@ -52,20 +52,31 @@ void style_axis(vtkAxis* axis, const std::string& title, int font_size,
   }
 }
 
-// Where no y range is given and a legend is drawn: the data's range with a quarter of it added on
-// top, so the legend in the top right corner covers no point (fig8's largest pressure sat under it).
-std::optional<std::array<double, 2>> legend_headroom_range(const std::vector<ChartSeries>& series, bool legend) {
+// Where no y range is given and a legend is drawn: the data's range with room added on top, so
+// the legend in the top right corner covers no point (fig8's largest pressure sat under it, first
+// with 2 entries, then with 6). The legend's height is its entries' lines at the label font; the
+// plot area about 0.85 of the image; a point's marker and a few pixels more keep clear of it.
+std::optional<std::array<double, 2>> legend_headroom_range(const std::vector<ChartSeries>& series, bool legend,
+                                                           int font_size, int image_height) {
   if (!legend || series.empty()) return std::nullopt;
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (const ChartSeries& s : series)
+  double low = std::numeric_limits<double>::infinity(), high = -low, marker = 0.0;
+  for (const ChartSeries& s : series) {
     for (double y : s.y)
       if (std::isfinite(y)) {
         low = std::min(low, y);
         high = std::max(high, y);
       }
+    if (s.style == SeriesStyle::points) marker = std::max(marker, std::max(4.0, 3.0 * s.line_width));
+  }
   if (!(high >= low)) return std::nullopt;
   const double span = high > low ? high - low : std::max(1.0, std::abs(high));
-  return std::array<double, 2>{low - 0.05 * span, high + 0.25 * span};
+  const double bottom = low - 0.05 * span;
+  const double legend_pixels = static_cast<double>(series.size()) * 1.3 * font_size + 16.0;
+  const double plot_pixels = 0.85 * image_height;
+  const double covered = std::min(0.6, (legend_pixels + 0.5 * marker + 8.0) / plot_pixels);
+  // top - high = covered (top - bottom): the legend's lower edge just above the highest point.
+  const double room = std::max(0.25 * span, covered * (high - bottom) / (1.0 - covered));
+  return std::array<double, 2>{bottom, high + room};
 }
 
 }  // namespace
@@ -98,7 +109,8 @@ RgbImage render_chart(const std::vector<ChartSeries>& series, const ChartOptions
     style_text(chart->GetTitleProperties(), std::max(12, static_cast<int>(std::lround(0.034 * options.height))), true);
     style_axis(chart->GetAxis(vtkAxis::BOTTOM), options.x_title, font_size, options.x_range);
     style_axis(chart->GetAxis(vtkAxis::LEFT), options.y_title, font_size,
-               options.y_range ? options.y_range : legend_headroom_range(series, options.legend));
+               options.y_range ? options.y_range
+                                : legend_headroom_range(series, options.legend, font_size, options.height));
     chart->SetShowLegend(options.legend && !series.empty());
     style_text(chart->GetLegend()->GetLabelProperties(), font_size, false);
 

@@ -118,3 +118,44 @@ TEST_CASE("the legend leaves room: a point in the top right corner stays visible
               middle);
   CHECK(corner > 0.9 * middle);
 }
+
+TEST_CASE("the legend leaves room for six entries: figure 8's top-right point stays visible", "[render][chart]") {
+  // Stop 34's full figure 8 (three periods, maxima and minima: six legend entries) hid the
+  // T = 1.0 s, H = 0.12 m maximum again under the taller legend; the headroom now grows with the
+  // legend's entries. The red point at the top right shows as many pixels as drawn low.
+  auto marker_pixels = [](double last_y) {
+    std::vector<ChartSeries> series;
+    const double maxima[3][3] = {{0.430, 0.505, last_y}, {0.369, 0.473, 0.513}, {0.347, 0.382, 0.462}};
+    const double minima[3][3] = {{-0.021, -0.069, -0.028}, {-0.024, -0.056, -0.053}, {-0.127, -0.097, -0.091}};
+    const double x[3][3] = {{0.052, 0.065, 0.078}, {0.038, 0.047, 0.057}, {0.030, 0.037, 0.044}};
+    for (int k = 0; k < 3; ++k) {
+      ChartSeries s;
+      s.name = "p_swl max, T = " + std::to_string(1.0 + 0.2 * k).substr(0, 3);
+      s.x.assign(x[k], x[k] + 3);
+      s.y.assign(maxima[k], maxima[k] + 3);
+      s.style = SeriesStyle::points;
+      s.line_width = 8.0;
+      if (k == 0) s.colour = RgbColour{0.8, 0.1, 0.1};
+      series.push_back(s);
+    }
+    for (int k = 0; k < 3; ++k) {
+      ChartSeries s;
+      s.name = "p_swl min, T = " + std::to_string(1.0 + 0.2 * k).substr(0, 3);
+      s.x.assign(x[k], x[k] + 3);
+      s.y.assign(minima[k], minima[k] + 3);
+      s.style = SeriesStyle::points;
+      s.line_width = 5.0;
+      s.colour = RgbColour{0.2, 0.2, 0.2 + 0.3 * k};  // none near the red one
+      series.push_back(s);
+    }
+    ChartOptions options;
+    options.title = "Figure 8: wave pressure at the still-water level against H_over_L";
+    options.x_title = "H_over_L";
+    options.y_title = "p (kPa)";
+    return pixels_near(render_chart(series, options), RgbColour{0.8, 0.1, 0.1}, 12);
+  };
+  const std::size_t corner = marker_pixels(0.671), middle = marker_pixels(0.2);
+  std::printf("legend headroom, six entries: red marker pixels with the last point at the top %zu, below the others %zu\n",
+              corner, middle);
+  CHECK(corner > 0.9 * middle);
+}
