@@ -128,24 +128,18 @@ TEST_CASE("the legend leaves room for six entries: figure 8's top-right point st
     const double maxima[3][3] = {{0.430, 0.505, last_y}, {0.369, 0.473, 0.513}, {0.347, 0.382, 0.462}};
     const double minima[3][3] = {{-0.021, -0.069, -0.028}, {-0.024, -0.056, -0.053}, {-0.127, -0.097, -0.091}};
     const double x[3][3] = {{0.052, 0.065, 0.078}, {0.038, 0.047, 0.057}, {0.030, 0.037, 0.044}};
-    for (int k = 0; k < 3; ++k) {
+    // Maxima first (the T = 1.0 s one red, as drawn large), then the minima in colours far from it.
+    for (int k = 0; k < 6; ++k) {
+      const bool maximum = k < 3;
+      const int period = k % 3;
       ChartSeries s;
-      s.name = "p_swl max, T = " + std::to_string(1.0 + 0.2 * k).substr(0, 3);
-      s.x.assign(x[k], x[k] + 3);
-      s.y.assign(maxima[k], maxima[k] + 3);
+      s.name = std::string(maximum ? "p_swl max" : "p_swl min") + ", T = " + std::to_string(1.0 + 0.2 * period).substr(0, 3);
+      s.x.assign(x[period], x[period] + 3);
+      s.y.assign(maximum ? maxima[period] : minima[period], (maximum ? maxima[period] : minima[period]) + 3);
       s.style = SeriesStyle::points;
-      s.line_width = 8.0;
+      s.line_width = maximum ? 8.0 : 5.0;
       if (k == 0) s.colour = RgbColour{0.8, 0.1, 0.1};
-      series.push_back(s);
-    }
-    for (int k = 0; k < 3; ++k) {
-      ChartSeries s;
-      s.name = "p_swl min, T = " + std::to_string(1.0 + 0.2 * k).substr(0, 3);
-      s.x.assign(x[k], x[k] + 3);
-      s.y.assign(minima[k], minima[k] + 3);
-      s.style = SeriesStyle::points;
-      s.line_width = 5.0;
-      s.colour = RgbColour{0.2, 0.2, 0.2 + 0.3 * k};  // none near the red one
+      if (!maximum) s.colour = RgbColour{0.2, 0.2, 0.2 + 0.3 * period};
       series.push_back(s);
     }
     ChartOptions options;
