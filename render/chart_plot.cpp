@@ -52,6 +52,9 @@ void style_axis(vtkAxis* axis, const std::string& title, int font_size,
   }
 }
 
+// A points series' marker size in pixels (as drawn, and as the legend's headroom allows for).
+double marker_size(const ChartSeries& s) { return std::max(4.0, 3.0 * s.line_width); }
+
 // Where no y range is given and a legend is drawn: the data's range with room added on top, so
 // the legend in the top right corner covers no point (fig8's largest pressure sat under it, first
 // with 2 entries, then with 6). The legend's height is its entries' lines at the label font; the
@@ -66,7 +69,7 @@ std::optional<std::array<double, 2>> legend_headroom_range(const std::vector<Cha
         low = std::min(low, y);
         high = std::max(high, y);
       }
-    if (s.style == SeriesStyle::points) marker = std::max(marker, std::max(4.0, 3.0 * s.line_width));
+    if (s.style == SeriesStyle::points) marker = std::max(marker, marker_size(s));
   }
   if (!(high >= low)) return std::nullopt;
   const double span = high > low ? high - low : std::max(1.0, std::abs(high));
@@ -135,7 +138,7 @@ RgbImage render_chart(const std::vector<ChartSeries>& series, const ChartOptions
       if (s.style == SeriesStyle::dashed_line) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
       if (auto* points = vtkPlotPoints::SafeDownCast(plot); points && s.style == SeriesStyle::points) {
         points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-        points->SetMarkerSize(static_cast<float>(std::max(4.0, 3.0 * s.line_width)));
+        points->SetMarkerSize(static_cast<float>(marker_size(s)));
       }
     }
     context.render();

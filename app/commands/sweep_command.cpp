@@ -41,6 +41,14 @@ void on_signal(int) { interrupted = 1; }
 
 std::string case_directory(const std::string& out, const SweepCase& c) { return out + "/cases/" + c.name; }
 
+// The preset a case's directory ran, written as this sweep's is: compared as configs, with the
+// checkpoint interval (it changes when the state is saved, never the result) taken from the sweep's.
+std::string ran_preset_text(const std::string& directory, const SweepCase& c) {
+  CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
+  ran.time.checkpoint_interval_s = c.config.time.checkpoint_interval_s;
+  return write_preset(ran);
+}
+
 // What the case's run directory holds: "finished" (with the same preset), "resumable" (killed or
 // interrupted after a checkpoint: it continues from there), "absent" (nothing yet, or a run that
 // failed or stopped before its first checkpoint: it is run again), or "foreign" (a finished or
@@ -49,12 +57,9 @@ std::string case_state(const std::string& out, const SweepCase& c) {
   const std::string directory = case_directory(out, c);
   if (!fs::exists(directory + "/preset.toml")) return "absent";
   // Compared as configs, so a run written before a key was added to the table still counts where
-  // that key's default is what it ran (preset_difference names the key where it is not); the
-  // checkpoint interval changes when the state is saved, never the result, so it is not compared.
+  // that key's default is what it ran (preset_difference names the key where it is not).
   try {
-    CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
-    ran.time.checkpoint_interval_s = c.config.time.checkpoint_interval_s;
-    if (write_preset(ran) != write_preset(c.config)) return "foreign";
+    if (ran_preset_text(directory, c) != write_preset(c.config)) return "foreign";
   } catch (const PresetError&) {
     return "foreign";
   }
@@ -84,9 +89,7 @@ std::string preset_difference(const std::string& out, const SweepCase& c) {
   const std::string directory = case_directory(out, c);
   std::string ran_text;
   try {
-    CaseConfig ran = parse_preset(read_run_file(directory, "preset.toml"), directory + "/preset.toml");
-    ran.time.checkpoint_interval_s = c.config.time.checkpoint_interval_s;
-    ran_text = write_preset(ran);
+    ran_text = ran_preset_text(directory, c);
   } catch (const std::exception& e) {
     return std::string("its preset.toml does not load: ") + e.what();
   }
