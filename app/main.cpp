@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
                                              "simulated seconds between checkpoints (overrides time.checkpoint_interval_s)");
   run_cmd->add_option("--set", run.overrides, "override a preset key: --set sph.coefh=1.5 (repeatable)");
   auto* run_threads = run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)");
+  run_cmd->add_option("--threads-file", run.threads_file,
+                      "read the thread count again from this file at every output (a sweep gives a case the cores "
+                      "its finished neighbours free; the results do not depend on it)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace an earlier run in RUN_DIR");
   run_cmd->add_flag("--no-vtu", run.no_vtu, "do not write the VTU snapshots (RUN_DIR/vtu/, RUN_DIR/run.pvd)");
@@ -110,6 +113,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, "cases at once (default 1)")->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads per case (default: cores / jobs; 1 per MPI rank)")
       ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--reuse-from", sweep.reuse,
+                        "another sweep's directory: a case that finished there with the same preset is taken over "
+                        "(hard-linked), not run again (repeatable)");
   sweep_cmd->add_flag("--vtu", sweep.vtu, "also write every case's VTU snapshots");
   sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress lines");
 

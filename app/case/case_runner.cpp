@@ -8,6 +8,7 @@
 #include "app/case/probe_series.hpp"
 #include "app/case/quoted_text.hpp"
 #include "app/case/run_file.hpp"
+#include "app/case/thread_count_file.hpp"
 
 #include <omp.h>
 
@@ -220,6 +221,8 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
   Checkpointer checkpointer(checkpoint_path, run_file, preset_text, interval, simulation.time(),
                             resume ? resume->last_output : 0, resume ? resume->wall_seconds : 0.0);
   ProgressPrinter progress;
+  ThreadCountFile thread_count(options.threads_file, options.threads);
+  if (!options.threads_file.empty()) runner.add_observer(thread_count);
   runner.add_observer(energy);
   runner.add_observer(probes);
   try {
@@ -262,7 +265,8 @@ CaseRunResult run_in_directory(const CaseConfig& config, const RunDirectory& dir
     directory.write_status("interrupted", message.str());
     return result;
   }
-  write_summary_json(directory, config, simulation, flume.wavemaker(), result, options.threads, resume, options.outputs);
+  write_summary_json(directory, config, simulation, flume.wavemaker(), result, thread_count.threads(), resume,
+                     options.outputs);
   directory.write_status("finished", "");
   const auto& faces = simulation.solid_faces();
   for (std::size_t f = 0; f < faces.size(); ++f)

@@ -42,6 +42,7 @@ struct CaseRunOptions {
   int threads = 1;                          // in use (apply_thread_count), for the summary
   double checkpoint_interval_s = -1.0;      // < 0: the preset's time.checkpoint_interval_s
   RunControl* control = nullptr;            // pause, step, stop from another thread (a signal, a GUI)
+  std::string threads_file;                 // non-empty: the thread count is read again from it at every output
   RunOutputs* outputs = nullptr;
 };
 

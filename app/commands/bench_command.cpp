@@ -47,7 +47,8 @@ struct BenchResult {
   // dp^-2 and steps as dp^-1, so a bench at another dp is scaled by (dp / 0.01)^3.
   // presets/sweeps/fig9-B.toml and fig9-d.toml: 10 cases of 20 s at dp = 0.01 m (particles and
   // steps scale as dp^-2 and dp^-1).
-  double figure9_sweep_estimate_s() const { return 10.0 * 20.0 * wall_per_sim_s() * std::pow(dp / 0.01, 3.0); }
+  // The two figure-9 sweeps share one case (T = 1.0 s, B = 0.4 m; `sweep --reuse-from`): 9 cases.
+  double figure9_sweep_estimate_s() const { return 9.0 * 20.0 * wall_per_sim_s() * std::pow(dp / 0.01, 3.0); }
 };
 
 BenchResult measure(const CaseConfig& config, int steps, double after_s) {
@@ -105,7 +106,7 @@ void print_text(const BenchResult& r, int threads) {
               r.name.c_str(), r.particles, r.fluid, r.boundary, r.steps, r.sim_s / r.steps, threads);
   std::printf("  %.1f ns per particle-step, %.1f s wall per simulated second, %.0f bytes per particle\n",
               r.ns_per_particle_step(), r.wall_per_sim_s(), r.bytes_per_particle());
-  std::printf("  figure-9 sweeps (fig9-B and fig9-d: 10 cases x 20 s at dp = 0.01 m): about %.2f h\n", r.figure9_sweep_estimate_s() / 3600);
+  std::printf("  figure-9 sweeps (fig9-B and fig9-d, one case shared: 9 cases x 20 s at dp = 0.01 m): about %.2f h\n", r.figure9_sweep_estimate_s() / 3600);
   for (std::size_t k = 0; k < r.phase_names.size(); ++k)
     std::printf("  %-18s %8.3f ms/step\n", r.phase_names[k].c_str(), r.phase_ms[k]);
 }

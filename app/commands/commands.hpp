@@ -20,6 +20,7 @@ struct RunOptions {
   bool checkpoint_every_given = false;
   int threads = 0;          // 0: OpenMP default (a given --threads must be >= 1)
   bool threads_given = false;
+  std::string threads_file; // --threads-file FILE: the thread count read again from FILE at every output
   bool quiet = false;
   bool overwrite = false;
   bool no_vtu = false;      // VTU snapshots (vtu/, run.pvd) are written unless set
@@ -143,6 +144,7 @@ struct SweepOptions {
   int limit = 0;                         // > 0: only the first N cases
   int jobs = 1;                          // cases at once (child processes)
   int threads = 0;                       // per case (0: cores / jobs; 1 under MPI)
+  std::vector<std::string> reuse;        // --reuse-from DIR: other sweeps' finished cases taken where the preset is the same
   bool vtu = false;                      // VTU snapshots for every case (off: probes only)
   bool list = false;                     // print the grid (and the design model's K_r), run nothing
   bool quiet = false;

@@ -63,6 +63,7 @@ int run_command(const RunOptions& options) {
   run_options.overwrite = options.overwrite;
   run_options.threads = threads;
   run_options.control = &control;
+  run_options.threads_file = options.threads_file;
   run_options.outputs = &outputs;
   if (resume && options.checkpoint_every_given) run_options.checkpoint_interval_s = options.checkpoint_every;
   CaseRunResult result;

@@ -8,6 +8,7 @@
 #include "app/case/run_directory.hpp"
 #include "app/case/sweep_plan.hpp"
 #include "app/case/sweep_results.hpp"
+#include "app/case/thread_count_file.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/sweep_ranks.hpp"
 
@@ -138,6 +139,56 @@ void prepare_directory(const std::string& out, const SweepPlan& plan, const std:
   if (!file) throw std::runtime_error(out + "/sweep-cases.toml: cannot be written (a full disk?)");
 }
 
+// --reuse-from: each case not yet in DIR that finished in another sweep's directory with the same
+// preset is taken over (its files hard-linked, copied where links cannot be made) instead of run.
+// check_reuse_sources throws PresetError (exit 2) for a directory that is not a sweep's or is DIR itself.
+void check_reuse_sources(const std::string& out, const std::vector<std::string>& sources) {
+  for (const std::string& source : sources) {
+    std::error_code error;
+    if (!fs::is_directory(source) || !fs::exists(source + "/sweep-cases.toml"))
+      throw PresetError("--reuse-from " + source + ": not a flumelab sweep directory (no sweep-cases.toml)");
+    if (fs::equivalent(source, out, error))
+      throw PresetError("--reuse-from " + source + ": is the --out directory itself");
+  }
+}
+
+void take_over_finished_cases(const std::string& out, const std::vector<std::string>& sources,
+                              const std::vector<const SweepCase*>& cases, bool quiet) {
+  std::vector<std::string> candidates;
+  for (const std::string& source : sources) {
+    std::error_code error;
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(source + "/cases", error))
+      if (entry.is_directory() && run_finished(entry.path().string())) found.push_back(entry.path().string());
+    std::sort(found.begin(), found.end());
+    candidates.insert(candidates.end(), found.begin(), found.end());
+  }
+  for (const SweepCase* c : cases) {
+    const std::string target = case_directory(out, *c);
+    if (!c->invalid.empty() || fs::exists(target)) continue;
+    const std::string wanted = write_preset(c->config);
+    for (const std::string& candidate : candidates) {
+      try {
+        if (ran_preset_text(candidate, *c) != wanted) continue;
+      } catch (const std::exception&) {
+        continue;
+      }
+      std::error_code error;
+      fs::copy(candidate, target, fs::copy_options::recursive | fs::copy_options::create_hard_links, error);
+      if (error) {
+        fs::remove_all(target);
+        fs::copy(candidate, target, fs::copy_options::recursive);
+      }
+      std::ofstream(out + "/cases/" + c->name + ".toml") << wanted;
+      std::ofstream(out + "/cases/" + c->name + ".log") << "taken over from " << candidate
+                                                        << " (finished there with the same preset)\n";
+      if (!quiet) std::fprintf(stderr, "  %s: finished in %s with the same preset, taken over\n", c->name.c_str(),
+                               candidate.c_str());
+      break;
+    }
+  }
+}
+
 // DIR/results.csv from the rows' CSV lines in case order, written aside and renamed over the old one.
 void write_results(const std::string& out, const std::map<int, std::string>& lines) {
   const std::string path = out + "/results.csv", temporary = path + ".part";
@@ -204,7 +255,11 @@ std::string clock_text(double seconds) {
 struct Child {
   pid_t pid = 0;
   const SweepCase* sweep_case = nullptr;
+  int threads = 1;
 };
+
+// The file a running case reads its thread count from (`flumelab run --threads-file`).
+std::string threads_file(const std::string& out, const SweepCase& c) { return out + "/cases/" + c.name + ".threads"; }
 
 // Starts `flumelab run` for a case in a child process whose output goes to DIR/cases/NAME.log; the
 // child dies with the sweep (PR_SET_PDEATHSIG), so a killed sweep leaves no orphans running.
@@ -215,11 +270,14 @@ pid_t start_case(const std::string& out, const SweepCase& c, int threads, bool v
     file << write_preset(c.config);
     if (!file) throw std::runtime_error(preset + ": cannot be written");
   }
+  if (!ThreadCountFile::write(threads_file(out, c), threads))
+    throw std::runtime_error(threads_file(out, c) + ": cannot be written");
   std::vector<std::string> arguments = {"flumelab", "run", preset, "--out", case_directory(out, c), "--quiet",
-                                        "--threads", std::to_string(threads)};
+                                        "--threads", std::to_string(threads), "--threads-file", threads_file(out, c)};
   const bool resuming = case_state(out, c) == "resumable";
   if (resuming)  // killed or interrupted after a checkpoint: continue it
-    arguments = {"flumelab", "run", "--resume", case_directory(out, c), "--quiet", "--threads", std::to_string(threads)};
+    arguments = {"flumelab", "run", "--resume", case_directory(out, c), "--quiet", "--threads", std::to_string(threads),
+                 "--threads-file", threads_file(out, c)};
   else if (fs::exists(case_directory(out, c)))
     arguments.push_back("--overwrite");  // a run that did not finish
   if (!vtu) arguments.push_back("--no-vtu");
@@ -249,6 +307,22 @@ void print_row(const SweepRow& row) {
   std::fprintf(stderr, "  %s %s: K_r %.3f (model %.3f), H_I %.4f m, p_swl %.0f / %.0f Pa, %.0f s\n",
                row.case_name.c_str(), row.status.c_str(), row.Kr_2gauge, row.Kr_model, row.H_incident, row.p_swl_max,
                row.p_swl_min, row.wall_s);
+}
+
+// With no case left to start, the running cases share the whole budget of `jobs x threads`: each
+// reads its new count at its next output (results do not depend on the thread count).
+void widen(const std::string& out, int budget, std::vector<Child>& running, bool quiet) {
+  if (running.empty()) return;
+  const int share = budget / static_cast<int>(running.size()), extra = budget % static_cast<int>(running.size());
+  for (std::size_t k = 0; k < running.size(); ++k) {
+    const int threads = share + (static_cast<int>(k) < extra ? 1 : 0);
+    if (threads <= running[k].threads || !ThreadCountFile::write(threads_file(out, *running[k].sweep_case), threads))
+      continue;
+    if (!quiet)
+      std::fprintf(stderr, "  %s: no case left to start, it takes %d threads\n", running[k].sweep_case->name.c_str(),
+                   threads);
+    running[k].threads = threads;
+  }
 }
 
 // One process: up to `jobs` cases at a time as child processes.
@@ -293,7 +367,7 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
     while (!interrupted && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       if (case_state(options.out, *pending[next]) == "resumable")
         resumed_seconds += simulated_so_far(case_directory(options.out, *pending[next]));
-      running.push_back({start_case(options.out, *pending[next], threads, options.vtu), pending[next]});
+      running.push_back({start_case(options.out, *pending[next], threads, options.vtu), pending[next], threads});
       ++next;
     }
     int wstatus = 0;
@@ -303,6 +377,8 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
       if (it == running.end()) continue;
       const SweepCase& c = *it->sweep_case;
       running.erase(it);
+      std::error_code ignored;
+      fs::remove(threads_file(options.out, c), ignored);
       std::string status = run_status(case_directory(options.out, c));
       if (WIFSIGNALED(wstatus) && status != "finished")
         status = "failed: killed by signal " + std::to_string(WTERMSIG(wstatus));
@@ -315,6 +391,7 @@ int run_locally(const SweepOptions& options, const SweepPlan& plan, const std::v
         progress_line.finish();
         print_row(rows[c.index]);
       }
+      if (!interrupted && next >= pending.size()) widen(options.out, jobs * threads, running, options.quiet);
       continue;
     }
     if (interrupted) {
@@ -450,7 +527,11 @@ int sweep_command(const SweepOptions& options) {
     plan = load_sweep(options.file, overrides);
     for (const SweepCase& c : plan.cases)
       if (options.limit <= 0 || c.index < options.limit) cases.push_back(&c);
-    if (ranks.rank() == 0 && !options.list) prepare_directory(options.out, plan, cases);
+    if (ranks.rank() == 0 && !options.list) {
+      check_reuse_sources(options.out, options.reuse);
+      prepare_directory(options.out, plan, cases);
+      take_over_finished_cases(options.out, options.reuse, cases, options.quiet);
+    }
   } catch (const PresetError& e) {
     ok = false;
     problem = e.what();

@@ -171,3 +171,59 @@ TEST_CASE("sweep over three MPI ranks gives the serial table case by case", "[sl
   for (std::size_t k = 0; k < a.size(); ++k) CHECK(a[k] == b[k]);
   std::printf("sweep: serial and 3-rank tables equal in all %zu rows (wall_s aside)\n", a.size() - 1);
 }
+
+TEST_CASE("sweep: the last case takes the cores finished ones free with bitwise the same series and --reuse-from takes another sweep's finished case", "[slow][sweep]") {
+  const fs::path dir = scratch("sweep-widen");
+  const fs::path first = dir / "first";
+  const auto swept = run("sweep " + tiny_sweep + " --out " + first.string() + " --jobs 2 --threads 1");
+  INFO(swept.output);
+  REQUIRE(swept.code == 0);
+  // Three cases two at a time: the third starts when one of the first two finishes, and when the
+  // other finishes nothing is left to start, so it takes both threads at its next output.
+  CHECK(swept.output.find("case-0003: no case left to start, it takes 2 threads") != std::string::npos);
+  const std::string log = read(first / "cases" / "case-0003.log");
+  CHECK(log.find("threads: 1 -> 2 at t = ") != std::string::npos);
+  CHECK(read(first / "cases" / "case-0003" / "summary.json").find("\"threads\": 2") != std::string::npos);
+  CHECK_FALSE(fs::exists(first / "cases" / "case-0003.threads"));  // removed when the case ended
+  // The widened case's series are bitwise those of the same preset on one thread throughout.
+  const fs::path plain = dir / "plain";
+  REQUIRE(run("run " + (first / "cases" / "case-0003.toml").string() + " --out " + plain.string() +
+              " --quiet --threads 1 --no-vtu").code == 0);
+  int compared = 0;
+  for (const char* name : {"probes/wave_gauges.csv", "probes/pressure.csv", "energy.csv"}) {
+    INFO(name);
+    CHECK(read(plain / name) == read(first / "cases" / "case-0003" / name));
+    ++compared;
+  }
+  std::printf("sweep: the case widened from 1 to 2 threads mid-run equals its 1-thread run in %d series, bitwise\n",
+              compared);
+
+  // A second sweep whose only case is the first sweep's case-0003 (B = 0.3 m) takes it over: its
+  // files are hard links, nothing runs, and its row is that case's.
+  const fs::path second = dir / "second";
+  const std::string one_case = " --set structure.chamber_width_m=0.3 --limit 1";
+  const auto reused = run("sweep " + tiny_sweep + " --out " + second.string() + one_case + " --reuse-from " +
+                          first.string());
+  INFO(reused.output);
+  REQUIRE(reused.code == 0);
+  CHECK(reused.output.find("case-0001: finished in " + (first / "cases" / "case-0003").string() +
+                           " with the same preset, taken over") != std::string::npos);
+  CHECK(reused.output.find("1 finished before, 0 to run") != std::string::npos);
+  CHECK(fs::hard_link_count(second / "cases" / "case-0001" / "summary.json") == 2);
+  auto taken = table(second / "results.csv")[1];
+  auto original = table(first / "results.csv")[3];
+  taken.front() = original.front() = "";  // the case names differ
+  CHECK(taken == original);
+  // Nothing of the same preset there: it runs as before. Not a sweep's directory, or --out itself: refused.
+  const auto other = run("sweep " + tiny_sweep + " --out " + (dir / "third").string() + one_case +
+                         " --set wavemaker.height_m=0.025 --reuse-from " + first.string());
+  CHECK(other.code == 0);
+  CHECK(other.output.find("0 finished before, 1 to run") != std::string::npos);
+  const auto not_sweep = run("sweep " + tiny_sweep + " --out " + (dir / "fourth").string() + " --reuse-from " +
+                             plain.string());
+  CHECK(not_sweep.code == 2);
+  CHECK(not_sweep.output.find("--reuse-from " + plain.string() + ": not a flumelab sweep directory") != std::string::npos);
+  const auto itself = run("sweep " + tiny_sweep + " --out " + first.string() + " --reuse-from " + first.string());
+  CHECK(itself.code == 2);
+  CHECK(itself.output.find("is the --out directory itself") != std::string::npos);
+}
