@@ -172,6 +172,11 @@ ReflectionReport analyze_reflection(const std::string& run_directory, const Case
       row.z = on_faces[k]->z_m;
       row.maximum = *std::max_element(averaged.begin(), averaged.end());
       row.minimum = *std::min_element(averaged.begin(), averaged.end());
+      row.harmonics = acoustic_free_harmonics(config.sound_speed(), config.water.depth_m, settings.period);
+      const double start = report.two_gauge.window.start, end = report.two_gauge.window.end;
+      row.series_maximum = harmonic_series_maximum(pressure.columns.at(0), wave, settings.period, start, end, row.harmonics);
+      for (double& p : wave) p = -p;
+      row.series_minimum = -harmonic_series_maximum(pressure.columns.at(0), wave, settings.period, start, end, row.harmonics);
       row.model_amplitude = design_model_pressure(report.design_model, row.face, row.z);
       report.wall_pressures.push_back(row);
     }
@@ -257,17 +262,21 @@ std::string format_reflection_report(const ReflectionReport& report) {
     std::snprintf(line, sizeof line, "wave pressure on the faces over %.2f-%.2f s (phase-averaged, less the still water's):\n",
                   report.two_gauge.window.start, report.two_gauge.window.end);
     out << line;
-    std::snprintf(line, sizeof line, "  %-18s %-22s %7s %10s %10s %14s\n", "probe", "face", "z (m)", "max (Pa)", "min (Pa)",
-                  "model amp (Pa)");
+    std::snprintf(line, sizeof line, "  %-18s %-22s %7s %10s %10s %18s %14s\n", "probe", "face", "z (m)", "max (Pa)",
+                  "min (Pa)", "series max / min", "model amp (Pa)");
     out << line;
     for (const WallPressureRow& r : report.wall_pressures) {
-      char model[32];
+      char model[32], series[40];
       if (std::isfinite(r.model_amplitude)) std::snprintf(model, sizeof model, "%.0f", r.model_amplitude);
       else std::snprintf(model, sizeof model, "-");
-      std::snprintf(line, sizeof line, "  %-18s %-22s %7.3f %10.0f %10.0f %14s\n", r.probe.c_str(), r.face.c_str(), r.z,
-                    r.maximum, r.minimum, model);
+      std::snprintf(series, sizeof series, "%.0f / %.0f", r.series_maximum, r.series_minimum);
+      std::snprintf(line, sizeof line, "  %-18s %-22s %7.3f %10.0f %10.0f %18s %14s\n", r.probe.c_str(), r.face.c_str(),
+                    r.z, r.maximum, r.minimum, series, model);
       out << line;
     }
+    std::snprintf(line, sizeof line, "  (series: the phase-averaged record's first %d harmonics, below the water column's "
+                  "acoustic modes; sweeps report these as p_swl)\n", report.wall_pressures.front().harmonics);
+    out << line;
   }
   if (report.periods_per_window > 0) {
     out << "\nGoda & Suzuki (" << report.gauges[0] << ", " << report.gauges[1] << ") in windows of "
@@ -310,7 +319,8 @@ std::string format_reflection_json(const ReflectionReport& report) {
   for (std::size_t k = 0; k < report.wall_pressures.size(); ++k) {
     const WallPressureRow& r = report.wall_pressures[k];
     out << (k ? ", " : "") << "{\"probe\": \"" << r.probe << "\", \"face\": \"" << r.face << "\", \"z_m\": " << r.z
-        << ", \"max_Pa\": " << r.maximum << ", \"min_Pa\": " << r.minimum << ", \"model_amplitude_Pa\": ";
+        << ", \"max_Pa\": " << r.maximum << ", \"min_Pa\": " << r.minimum << ", \"series_max_Pa\": " << r.series_maximum
+        << ", \"series_min_Pa\": " << r.series_minimum << ", \"harmonics\": " << r.harmonics << ", \"model_amplitude_Pa\": ";
     if (std::isfinite(r.model_amplitude)) out << r.model_amplitude;
     else out << "null";
     out << "}";

@@ -13,12 +13,16 @@
 namespace flumelab {
 
 // The wave pressure (less the still water's at its height) of a pressure probe on a face, over the
-// two-gauge analysis window: the phase-averaged record's extremes, beside the design model's
-// linear amplitude at that face and height (NaN where the model does not apply).
+// two-gauge analysis window: the phase-averaged record's extremes, the extremes of its Fourier
+// series kept to the harmonics below the water column's acoustic modes (acoustic_free_harmonics:
+// a wetting impact at the still-water level, one spike in a few periods, no longer sets them),
+// beside the design model's linear amplitude at that face and height (NaN where it does not apply).
 struct WallPressureRow {
   std::string probe, face;
   double z = 0.0;                       // m above the bed
-  double maximum = 0.0, minimum = 0.0;  // Pa
+  double maximum = 0.0, minimum = 0.0;  // Pa: the phase-averaged record's
+  double series_maximum = 0.0, series_minimum = 0.0;  // Pa: its first `harmonics` harmonics'
+  int harmonics = 0;
   double model_amplitude = 0.0;         // Pa
 };
 

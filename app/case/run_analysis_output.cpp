@@ -50,18 +50,24 @@ bool write_run_analysis(const std::string& run_directory, const ReflectionReport
     }
     if (!report.wall_pressures.empty()) {
       std::vector<std::string> probes, faces;
-      std::vector<double> z, maximum, minimum, model;
+      std::vector<double> z, maximum, minimum, series_maximum, series_minimum, model;
       for (const WallPressureRow& row : report.wall_pressures) {
         probes.push_back(row.probe);
         faces.push_back(row.face);
         z.push_back(row.z);
         maximum.push_back(row.maximum);
         minimum.push_back(row.minimum);
+        series_maximum.push_back(row.series_maximum);
+        series_minimum.push_back(row.series_minimum);
         model.push_back(row.model_amplitude);
       }
       file.write_doubles("/analysis/pressure/z_m", z);
       file.write_doubles("/analysis/pressure/maximum_Pa", maximum);
       file.write_doubles("/analysis/pressure/minimum_Pa", minimum);
+      file.write_doubles("/analysis/pressure/series_maximum_Pa", series_maximum);
+      file.write_doubles("/analysis/pressure/series_minimum_Pa", series_minimum);
+      file.set_attribute("/analysis/pressure", "series_harmonics",
+                         static_cast<double>(report.wall_pressures.front().harmonics));
       file.write_doubles("/analysis/pressure/model_amplitude_Pa", model);
       file.set_attribute("/analysis/pressure", "probes", probes);
       file.set_attribute("/analysis/pressure", "faces", faces);

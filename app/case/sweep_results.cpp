@@ -98,24 +98,15 @@ SweepRow sweep_row(const std::string& case_name, const CaseConfig& config, const
   }
   if (report.has_three_gauge) row.Kr_3gauge = report.three_gauge.reflection_coefficient;
   if (report.design_model.applies) row.Kr_model = report.design_model.result.reflection;
-  if (built) {
-    if (const ProbeSpec* probe = still_water_level_probe(config, layout)) {
-      const ProbeSeries pressure = read_run_probes(run_directory, "pressure");
-      const std::vector<double>* values = pressure.column(probe->name + "_p_Pa");
-      if (values && report.has_two_gauge) {
-        std::vector<double> wave_pressure = *values;
-        const double still = still_water_pressure(config, probe->z_m);
-        for (double& p : wave_pressure) p -= still;
-        const std::vector<double> averaged = phase_averaged_record(pressure.columns.at(0), wave_pressure, row.T,
-                                                                   report.two_gauge.window.start,
-                                                                   report.two_gauge.window.end);
-        if (!averaged.empty()) {
-          row.p_swl_max = *std::max_element(averaged.begin(), averaged.end());
-          row.p_swl_min = *std::min_element(averaged.begin(), averaged.end());
+  // The still-water-level probe's row of the analysis: its harmonic series' extremes, not the raw
+  // phase average's, which one wetting impact in the window sets (WallPressureRow).
+  if (built)
+    if (const ProbeSpec* probe = still_water_level_probe(config, layout))
+      for (const WallPressureRow& wall : report.wall_pressures)
+        if (wall.probe == probe->name) {
+          row.p_swl_max = wall.series_maximum;
+          row.p_swl_min = wall.series_minimum;
         }
-      }
-    }
-  }
   return row;
 }
 

@@ -98,6 +98,13 @@ TEST_CASE("sweep: a grid two at a time, resumed, a killed case continued from it
   CHECK(analyzed.output.find("\"wall_pressure\": [{\"probe\": \"P_front_seaward\", \"face\": \"front-wall.seaward\"") !=
         std::string::npos);
   CHECK(analyzed.output.find("\"model_amplitude_Pa\": null") == std::string::npos);
+  // The table's p_swl is that probe's harmonic series (series_max_Pa / series_min_Pa, printed to 6 digits).
+  const std::size_t series = analyzed.output.find("\"series_max_Pa\": ");
+  REQUIRE(series != std::string::npos);
+  CHECK(std::stod(analyzed.output.substr(series + 17)) == Approx(std::stod(rows[1][15])).epsilon(1e-5));
+  const std::size_t series_min = analyzed.output.find("\"series_min_Pa\": ");
+  REQUIRE(series_min != std::string::npos);
+  CHECK(std::stod(analyzed.output.substr(series_min + 17)) == Approx(std::stod(rows[1][16])).epsilon(1e-5));
   // ... and the absorber's calibrated transfer where summary.json has one (null where it has none).
   const bool calibrated = read(out / "cases" / "case-0001" / "summary.json").find("\"paddle_transfer\": {") != std::string::npos;
   CHECK(analyzed.output.find(calibrated ? "\"paddle_transfer\": {\"amplitude\": " : "\"paddle_transfer\": null") !=

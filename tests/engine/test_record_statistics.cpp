@@ -95,6 +95,46 @@ TEST_CASE("Harmonic-series maximum: a wave record's own peak, without an acousti
   REQUIRE(std::isnan(harmonic_series_maximum(time, clean, period, 9.0, 14.0, 0)));
 }
 
+TEST_CASE("Harmonic-series maximum at the still-water level: two wetting impacts move it by under a sixth of what they do to the phase average",
+          "[statistics]") {
+  // The record of a probe at the still-water level: zero while the face is dry, the crest's
+  // hydrostatic head while wet (0.03 m first harmonic, 0.006 m second, 0.004 m below: dry 40 % of
+  // each period). In two of the four periods the water arrives with an impact, 900 and 850 Pa over
+  // two samples at the wetting instant, as the caisson flume's front face shows at dp = 0.01 m
+  // (fig9-B, B = 0.2 m: 913 Pa where the crest's pressure is 340 Pa).
+  const double period = 1.0, w = 2.0 * M_PI / period;
+  auto wet = [&](double t) {
+    return std::max(0.0, 9810.0 * (0.03 * std::cos(w * t) + 0.006 * std::cos(2.0 * w * t) - 0.004));
+  };
+  std::vector<double> time, clean, spiky;
+  for (int n = 0; n <= 1000; ++n) {
+    time.push_back(0.02 * n);
+    clean.push_back(wet(time.back()));
+  }
+  spiky = clean;
+  int impacts = 0;
+  for (std::size_t k = 1; k + 1 < time.size(); ++k)
+    if ((time[k] > 15.5 && time[k] < 17.5) && clean[k] > 0.0 && clean[k - 1] == 0.0) {
+      spiky[k] = 900.0;
+      spiky[k + 1] = 850.0;
+      ++impacts;
+    }
+  REQUIRE(impacts == 2);
+  const int harmonics = acoustic_free_harmonics(10.0 * std::sqrt(9.81 * 0.6), 0.6, period);  // the caisson flume
+  REQUIRE(harmonics == 5);
+  const double raw_clean = phase_averaged_maximum(time, clean, period, 15.5, 19.5);
+  const double raw_spiky = phase_averaged_maximum(time, spiky, period, 15.5, 19.5);
+  const double series_clean = harmonic_series_maximum(time, clean, period, 15.5, 19.5, harmonics);
+  const double series_spiky = harmonic_series_maximum(time, spiky, period, 15.5, 19.5, harmonics);
+  std::printf("still-water level, 4 periods, 2 impacts: phase-averaged maximum %.1f -> %.1f Pa, harmonic series (%d) "
+              "%.1f -> %.1f Pa\n", raw_clean, raw_spiky, harmonics, series_clean, series_spiky);
+  // The dry half's kink: the truncated series of the clean record stays within 2 % of its peak.
+  CHECK(std::abs(series_clean / raw_clean - 1.0) < 0.02);
+  CHECK(raw_spiky - raw_clean > 100.0);  // the impacts set the phase average's maximum
+  CHECK(std::abs(series_spiky - series_clean) < 0.15 * (raw_spiky - raw_clean));
+  CHECK(std::abs(series_spiky / series_clean - 1.0) < 0.10);
+}
+
 TEST_CASE("Wave-height decay per metre: exact for a straight line, scale-free, zero for a flat one", "[statistics]") {
   // H(x) = H0 (1 - r (x - x0)) has the loss r per metre relative to H(x0), whatever H0.
   const std::vector<double> x = {0.5, 1.0, 1.5, 2.0, 3.0};
