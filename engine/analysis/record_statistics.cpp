@@ -122,6 +122,36 @@ int acoustic_free_harmonics(double sound_speed, double depth, double period) {
   return std::max(3, static_cast<int>(std::floor(0.5 * lowest_acoustic * period + 1e-9)));
 }
 
+double acoustic_period(double sound_speed, double depth) { return 4.0 * depth / sound_speed; }
+
+std::vector<double> moving_average(const std::vector<double>& time, const std::vector<double>& values, double window) {
+  const std::size_t n = std::min(time.size(), values.size());
+  std::vector<double> average(n, std::numeric_limits<double>::quiet_NaN());
+  if (n < 2 || !(window > 0.0)) return average;
+  const auto end = time.begin() + static_cast<std::ptrdiff_t>(n);
+  // The interpolant's value at t inside [time[k - 1], time[k]].
+  auto value_at = [&](std::size_t k, double t) {
+    const double f = (t - time[k - 1]) / (time[k] - time[k - 1]);
+    return (1.0 - f) * values[k - 1] + f * values[k];
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = time[k] - 0.5 * window, b = time[k] + 0.5 * window;
+    if (a < time[0] - 1e-12 || b > time[n - 1] + 1e-12) continue;
+    // Trapezoids over the pieces of [a, b] between samples (a NaN sample inside makes the mean NaN).
+    std::size_t j = static_cast<std::size_t>(std::upper_bound(time.begin(), end, a) - time.begin());
+    j = std::max<std::size_t>(j, 1);
+    double t0 = std::max(a, time[0]), v0 = value_at(j, t0), sum = 0.0;
+    for (; j < n && time[j - 1] < b; ++j) {
+      const double t1 = std::min(b, time[j]), v1 = t1 == time[j] ? values[j] : value_at(j, t1);
+      sum += 0.5 * (v0 + v1) * (t1 - t0);
+      t0 = t1;
+      v0 = v1;
+    }
+    average[k] = sum / (t0 - std::max(a, time[0]));
+  }
+  return average;
+}
+
 double height_decay_per_metre(const std::vector<double>& x, const std::vector<double>& height) {
   const std::size_t n = std::min(x.size(), height.size());
   if (n < 2) return std::numeric_limits<double>::quiet_NaN();

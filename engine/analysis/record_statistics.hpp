@@ -1,6 +1,7 @@
 // Statistics of probe time series of regular waves (what validate and the sweeps measure): the mean
 // per-period range, the phase-averaged record, the peak of its Fourier series kept below the water
-// column's acoustic modes, and the loss of wave height along the flume.
+// column's acoustic modes, the moving average over the acoustic period, and the loss of wave height
+// along the flume.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -46,5 +47,16 @@ double harmonic_series_maximum(const std::vector<double>& time, const std::vecto
 // column's lowest acoustic frequency c0 / (4 d), at least 3 (12.4 / 2 -> 6 for the 2.3 case at the
 // presets' c0 = 10 sqrt(g d)).
 int acoustic_free_harmonics(double sound_speed, double depth, double period);
+
+// The water column's lowest acoustic period 4 d / c0 (quarter-wave mode: rigid bed, free surface).
+double acoustic_period(double sound_speed, double depth);
+// The record's mean over a window of `window` seconds centred on each sample (the exact mean of its
+// linear interpolant); NaN where the window leaves the record. Its kernel is positive, so unlike a
+// truncated Fourier series it never overshoots the record where the record has a kink (a pressure
+// probe at the still-water level reads zero while the face is dry), and it removes every component
+// whose period divides the window: with window = acoustic_period(c0, d) the water column's
+// quarter-wave mode and all its overtones, while a wave harmonic of period T is damped by
+// sin(pi window / T) / (pi window / T), alike in two records filtered alike.
+std::vector<double> moving_average(const std::vector<double>& time, const std::vector<double>& values, double window);
 
 }  // namespace flumelab

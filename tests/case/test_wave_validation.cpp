@@ -111,9 +111,10 @@ TEST_CASE("The 2.2 standing wave in a closed tank follows fully nonlinear potent
   // `flumelab validate --case sloshing` at dp = 0.02 m (A/dp = 4): the first sloshing mode of a
   // 0.46 m tank (k A = 0.55, 2H of the 2.2 wave) against the same start in fully nonlinear potential
   // flow, five periods. Measured at this dp: surface range -5.4 %, period +0.84 %, wall pressures
-  // -7.1 / -4.8 / -1.9 % at z = 0.4 / 0.2 / 0 m (at dp = 0.01 m: -0.13 %, +0.19 %, -6.4 / -0.2 /
-  // +2.1 %, judged at 3 %, 1 % and 6 %). 8 %, 1.5 % and 10 % hold that and still fail the Riemann
-  // limiter's pressure dissipation at eta = 1 (range -18.9 %, pressures -11 / -23 / -23 %).
+  // (maxima after the moving average over the acoustic period) -3.2 / +1.4 / +5.3 % at z = 0.4 /
+  // 0.2 / 0 m (at dp = 0.01 m: -0.13 %, +0.19 %, -4.9 / +0.2 / +2.8 %, judged at 3 %, 1 % and 6 %).
+  // 8 %, 1.5 % and 10 % hold that and still fail the Riemann limiter's dissipation at eta = 1 (range
+  // -18.9 %, wall pressures -6.3 / -21.6 / -19.9 %).
   CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
   config.sph.dp_m = 0.02;
   WaveValidationTolerances tolerances;
@@ -129,6 +130,10 @@ TEST_CASE("The 2.2 standing wave in a closed tank follows fully nonlinear potent
   std::printf("with eta = 1: %s %.4f m against %.4f m (%.1f %%)\n", range.quantity.c_str(), range.ours, range.theory,
               100.0 * (range.ours / range.theory - 1.0));
   CHECK(range.ours / range.theory - 1.0 < -0.12);
+  for (const ValidationRow& r : damped)
+    if (r.judged() && r.quantity.find("pressure") != std::string::npos)
+      std::printf("with eta = 1: %s %.4f against %.4f (%+.1f %%)\n", r.quantity.c_str(), r.ours, r.theory,
+                  100.0 * (r.ours / r.theory - 1.0));
 }
 
 TEST_CASE("Forty periods in a closed tank: the scheme's own loss against the inviscid reference, shortened",

@@ -172,3 +172,50 @@ TEST_CASE("Up-crossings of a sampled sine fall at its zeros", "[statistics]") {
   CHECK(worst < 0.0015 * period);
   CHECK(up_crossings(time, values, 2.0).empty());  // a level the record never reaches
 }
+
+TEST_CASE("Moving average over the acoustic period: it removes the water column's ring and never overshoots a dry-wall kink",
+          "[statistics]") {
+  // A probe at the still-water level: zero while the face is dry, a crest with a strong second
+  // harmonic while it is wet (the shape of the closed tank's record), sampled every 0.01 s like the
+  // sloshing preset's probes; beside it the same record with the water column's quarter-wave mode
+  // (c0 / 4d = 12.4 Hz for c0 = 10 sqrt(g d), d = 0.4 m), here ten of its periods to the wave's, so
+  // that it is locked to the wave and phase averaging keeps it.
+  const double depth = 0.4, c0 = 10.0 * std::sqrt(9.81 * depth);
+  const double period = 10.0 * 4.0 * depth / c0, w = 2.0 * M_PI / period;
+  auto wave = [&](double t) { return std::max(0.0, 300.0 * std::cos(w * t) + 200.0 * std::cos(2.0 * w * t) - 40.0); };
+  std::vector<double> time, clean, ringing, line;
+  for (int n = 0; n <= 600; ++n) {
+    const double t = 0.01 * n;
+    time.push_back(t);
+    clean.push_back(wave(t));
+    ringing.push_back(clean.back() + 30.0 * std::sin(2.0 * M_PI * c0 / (4.0 * depth) * t + 0.3));
+    line.push_back(3.0 - 2.0 * t);
+  }
+  const double window = acoustic_period(c0, depth);
+  REQUIRE(window == Approx(4.0 * depth / c0).epsilon(1e-15));
+  // A linear record is its own moving average; where the window leaves the record, NaN.
+  const std::vector<double> line_average = moving_average(time, line, window);
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    if (time[k] < 0.5 * window || time[k] > 6.0 - 0.5 * window)
+      REQUIRE(std::isnan(line_average[k]));
+    else
+      REQUIRE(line_average[k] == Approx(line[k]).margin(1e-12));
+  }
+  const std::vector<double> clean_average = moving_average(time, clean, window);
+  const std::vector<double> ringing_average = moving_average(time, ringing, window);
+  double exact = 0.0;  // the continuous record's peak
+  for (int j = 0; j < 100000; ++j) exact = std::max(exact, wave(period * j / 100000.0));
+  const double raw = phase_averaged_maximum(time, ringing, period, 1.0, 5.8);
+  const double filtered_clean = phase_averaged_maximum(time, clean_average, period, 1.0, 5.8);
+  const double filtered_ringing = phase_averaged_maximum(time, ringing_average, period, 1.0, 5.8);
+  const double series = harmonic_series_maximum(time, clean, period, 1.0, 5.8, 4);
+  std::printf("dry-wall record, peak %.2f Pa: moving average %.2f (clean), %.2f (with the 12.4 Hz ring); "
+              "phase-averaged raw %.2f; four-harmonic series %.2f\n",
+              exact, filtered_clean, filtered_ringing, raw, series);
+  REQUIRE(filtered_clean <= exact);                                            // a positive kernel: no overshoot
+  REQUIRE(std::abs(filtered_ringing - filtered_clean) < 1e-3 * filtered_clean);  // the ring is gone
+  REQUIRE(raw - exact > 10.0);     // the ring survives phase averaging
+  REQUIRE(series - exact > 10.0);  // the truncated series overshoots the kink
+  // The crest itself is damped about as a box of 0.081 s damps a peak this sharp: under 5 %.
+  REQUIRE(filtered_clean > 0.95 * exact);
+}
