@@ -146,12 +146,12 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
       std::vector<double> wave_pressure = column(pressure, pressure_probes[m]->name + "_p_Pa");
       const double still_water = still_water_pressure(config, pressure_probes[m]->z_m);
       for (double& p : wave_pressure) p -= still_water;
-      const std::vector<double>& time = pressure.columns.at(0);
+      const std::vector<double>& pressure_time = pressure.columns.at(0);
       const double sph_start = sph.first_crossing, sph_end = sph.first_crossing + sph.periods * sph.period;
       const double exact_start = reference.first_crossing;
       const double exact_end = reference.first_crossing + reference.periods * reference.period;
-      const double ours = phase_averaged_maximum(time, moving_average(time, wave_pressure, window), sph.period,
-                                                 sph_start, sph_end);
+      const double ours = phase_averaged_maximum(pressure_time, moving_average(pressure_time, wave_pressure, window),
+                                                 sph.period, sph_start, sph_end);
       const double exact_maximum =
           phase_averaged_maximum(exact.time, moving_average(exact.time, exact.right_wall_pressure[m], window),
                                  reference.period, exact_start, exact_end);
@@ -159,15 +159,18 @@ std::vector<ValidationRow> validate_sloshing_tank(const CaseConfig& config, cons
       std::snprintf(quantity, sizeof quantity,
                     "max wave pressure on the wall z=%.2f m, mean over the acoustic period %.3f s (kPa)",
                     pressure_probes[m]->z_m, window);
-      ValidationRow r = row(name, quantity, exact_maximum / 1000.0, std::nan(""), ours / 1000.0, tol.nonlinear_pressure);
+      ValidationRow r =
+          row(name, quantity, exact_maximum / 1000.0, std::nan(""), ours / 1000.0, tol.nonlinear_pressure);
       r.reference = "fully nonlinear potential flow";
       rows.push_back(r);
-      const double series = harmonic_series_maximum(time, wave_pressure, sph.period, sph_start, sph_end, harmonics);
-      const double exact_series =
-          harmonic_series_maximum(exact.time, exact.right_wall_pressure[m], reference.period, exact_start, exact_end, harmonics);
+      const double series =
+          harmonic_series_maximum(pressure_time, wave_pressure, sph.period, sph_start, sph_end, harmonics);
+      const double exact_series = harmonic_series_maximum(exact.time, exact.right_wall_pressure[m], reference.period,
+                                                          exact_start, exact_end, harmonics);
       std::snprintf(quantity, sizeof quantity, "max wave pressure on the wall z=%.2f m, first %d harmonics (kPa)",
                     pressure_probes[m]->z_m, harmonics);
-      ValidationRow h = row(name, quantity, exact_series / 1000.0, std::nan(""), series / 1000.0, tol.nonlinear_pressure);
+      ValidationRow h =
+          row(name, quantity, exact_series / 1000.0, std::nan(""), series / 1000.0, tol.nonlinear_pressure);
       h.reference = "fully nonlinear potential flow";
       rows.push_back(report_only(h));
     }
