@@ -180,12 +180,16 @@ std::vector<ParameterSpec> make_table() {
           [](C& c) -> RiemannReconstruction& { return c.sph.riemann_reconstruction; }),
       choice<C, KernelCorrection>(
           "sph.kernel_correction", "Kernel correction",
-          {{"cspm-momentum", KernelCorrection::momentum}, {"cspm", KernelCorrection::both}, {"none", KernelCorrection::none}},
+          {{"cspm-momentum", KernelCorrection::momentum},
+           {"cspm", KernelCorrection::both},
+           {"cspm-gradient", KernelCorrection::gradient},
+           {"none", KernelCorrection::none}},
           "CSPM-corrected kernel gradient (Chen & Beraun 1999) where well conditioned. cspm-momentum: in the "
           "momentum equation, with the plain gradient in the continuity equation so that the density follows the "
           "particles' spacing; cspm: in both (the corrected continuity does not see a compacting arrangement: in a "
-          "30 s standing-wave run the fluid packed 3.4 % closer and the water level fell 9-18 mm); none: plain "
-          "gradients",
+          "30 s standing-wave run the fluid packed 3.4 % closer and the water level fell 9-18 mm); cspm-gradient: "
+          "plain gradients in both equations (their pair forces and compression work cancel exactly) and CSPM only "
+          "in the pressure gradient of sph.riemann_reconstruction = linear; none: plain gradients",
           [](C& c) -> KernelCorrection& { return c.sph.kernel_correction; }),
       integer<C>("sph.density_filter_interval", "Density filter interval", 0, 100000,
                  "steps between Colagrossi-Landrini (Shepard) density filters; 0 = off",

@@ -89,7 +89,9 @@ inline PairSeparation pair_separation(const Real* xz, Real x_i, Real z_i, long j
 // Momentum pass: acceleration, viscous power and wall power of every fluid particle; with
 // PressureGradient also its pressure gradient L_i sum_j V_j (p_j - p_i) grad W_ij (exact for a
 // linear field where CSPM is on), for the reconstructed Riemann dissipation of the continuity pass.
-template <bool PressureGradient, class Kernel, class Scheme>
+// CorrectedForce: the pair forces use the symmetric CSPM gradient; otherwise the plain one (the
+// pressure gradient keeps L_i either way).
+template <bool PressureGradient, bool CorrectedForce, class Kernel, class Scheme>
 void compute_momentum(const Kernel& kernel, const Scheme& scheme, const NeighbourSearch& search, ParticleFields& p,
                       const PassFields& f, const Vec& gravity) {
   const long long n = static_cast<long long>(p.size());
@@ -112,7 +114,11 @@ void compute_momentum(const Kernel& kernel, const Scheme& scheme, const Neighbou
       for (long m = 0; m < count; ++m) {
         const long j = list[m];
         const PairSeparation r = pair_separation(xz, x_i, z_i, j);
-        const PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
+        PairGeometry g = pair_geometry(kernel, r.rx, r.rz, r.distance, l_i, correction_matrix(f.correction, j));
+        if constexpr (!CorrectedForce) {
+          g.gx = g.raw_gx;
+          g.gz = g.raw_gz;
+        }
         const PairParticle particle_j = pair_particle(f, j);
         const MomentumTerm term = scheme.momentum(g, particle_i, particle_j);
         px += term.pressure_x;

@@ -81,6 +81,7 @@ struct Simulation::Implementation {
   SchemeVariant scheme;
   bool kernel_correction = true;
   bool corrected_continuity = false;  // CSPM in the continuity equation too (kernel_correction = "cspm")
+  bool corrected_momentum = true;     // CSPM in the momentum equation (not with "cspm-gradient" or "none")
   // The passes carry pressure gradients and the Riemann dissipation is reconstructed along them
   // (riemann_reconstruction = "linear").
   bool pressure_gradient = false;
@@ -103,6 +104,8 @@ Simulation::Simulation(SolverSettings settings, ParticleFields particles, Vec do
       timers_(phase_names()) {
   implementation_->kernel_correction = settings_.sph.kernel_correction != KernelCorrection::none;
   implementation_->corrected_continuity = settings_.sph.kernel_correction == KernelCorrection::both;
+  implementation_->corrected_momentum = settings_.sph.kernel_correction == KernelCorrection::momentum ||
+                                        settings_.sph.kernel_correction == KernelCorrection::both;
   implementation_->pressure_gradient = settings_.sph.scheme == Scheme::riemann &&
                                        settings_.sph.riemann_reconstruction == RiemannReconstruction::linear;
   implementation_->no_slip = settings_.sph.wall_condition == WallCondition::no_slip;
@@ -293,10 +296,16 @@ void Simulation::run_pass(bool momentum) {
               // the bench flume's time).
               if (momentum)
                 timers_.time(momentum_phase, [&] {
-                  if (impl.pressure_gradient)
-                    compute_momentum<true>(kernel, scheme, search_, p, fields, gravity_);
+                  auto momentum_pass = [&](auto corrected, auto with_gradient) {
+                    compute_momentum<decltype(with_gradient)::value, decltype(corrected)::value>(
+                        kernel, scheme, search_, p, fields, gravity_);
+                  };
+                  using yes = std::true_type;
+                  using no = std::false_type;
+                  if (impl.corrected_momentum)
+                    impl.pressure_gradient ? momentum_pass(yes{}, yes{}) : momentum_pass(yes{}, no{});
                   else
-                    compute_momentum<false>(kernel, scheme, search_, p, fields, gravity_);
+                    impl.pressure_gradient ? momentum_pass(no{}, yes{}) : momentum_pass(no{}, no{});
                 });
               else
                 timers_.time(continuity_phase, [&] {
@@ -588,11 +597,12 @@ EnergyExchange Simulation::energy_exchange() const {
                 search_.for_each_neighbour(p.position, i, [&](Index j, const Vec& r, Real distance) {
                   if (j == i || distance <= 0.0 || !p.visible_from(j, p.position[i])) return;
                   const PairParticle particle_j = pair_particle(fields, j);
-                  const PairGeometry corrected = pair_geometry(kernel, r.x(), r.y(), distance, l_i,
-                                                               correction_matrix(fields.correction, j));
+                  PairGeometry corrected = pair_geometry(kernel, r.x(), r.y(), distance, l_i,
+                                                         correction_matrix(fields.correction, j));
                   PairGeometry plain = corrected;
                   plain.gx = plain.raw_gx;
                   plain.gz = plain.raw_gz;
+                  if (!impl.corrected_momentum) corrected = plain;  // the force the momentum pass applies
                   const MomentumTerm force = scheme.momentum(corrected, particle_i, particle_j);
                   e.pressure_power += m_i * (v_i.x() * force.pressure_x + v_i.y() * force.pressure_z);
                   const MomentumTerm plain_force = scheme.momentum(plain, particle_i, particle_j);

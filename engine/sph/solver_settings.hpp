@@ -9,7 +9,9 @@ namespace flumelab {
 enum class Scheme { riemann, delta_sph };               // paper's Riemann SPH | Molteni-Colagrossi delta-SPH
 enum class KernelType { wendland, cubic_spline };
 enum class RiemannLimiter { low_dissipation, none };     // Zhang, Hu & Adams (2017) limiter | full dissipation
-enum class KernelCorrection { momentum, both, none };    // CSPM in the momentum equation | in both | off
+// CSPM in the momentum equation | in both | only in the pressure gradient that the reconstructed
+// Riemann dissipation reads (plain gradients in both equations) | off
+enum class KernelCorrection { momentum, both, gradient, none };
 enum class WallCondition { free_slip, no_slip };
 enum class ParticleShifting { none, delta_plus };      // off | Sun et al. (2017) with the free surface treated
 // What the Riemann U* dissipation leaves alone: the hydrostatic jump (with hydrostatic_correction) |

@@ -45,6 +45,30 @@ CaseConfig sloshing_config(double velocity, double alpha, KernelCorrection corre
   return config;
 }
 
+// The energy exchange's rates integrated over the steps to `until` (rectangle rule, rates at each
+// step's end), with the worst per-step share of the plain pair identity and of CSPM's part.
+struct ExchangeIntegral {
+  double integral = 0.0, correction = 0.0, walls = 0.0, dissipation = 0.0;
+  double worst_identity = 0.0, worst_correction = 0.0;
+};
+
+ExchangeIntegral integrate_exchange(Simulation& simulation, double until) {
+  ExchangeIntegral r;
+  while (simulation.time() < until - 1e-12) {
+    const double dt = simulation.step(until);
+    const EnergyExchange e = simulation.energy_exchange();
+    const double scale = std::abs(e.plain_fluid_pressure_power) + std::abs(e.plain_fluid_compression);
+    r.worst_identity =
+        std::max(r.worst_identity, std::abs(e.plain_fluid_pressure_power + e.plain_fluid_compression) / scale);
+    r.worst_correction = std::max(r.worst_correction, std::abs(e.kernel_correction()) / std::abs(e.pressure_power));
+    r.integral += dt * e.total();
+    r.correction += dt * e.kernel_correction();
+    r.walls += dt * e.walls();
+    r.dissipation += dt * e.density_dissipation();
+  }
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("Sloshing tank: energy budget with and without viscosity", "[energy][slow]") {
@@ -114,18 +138,9 @@ TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the bu
     FlumeCase flume(config);
     Simulation& simulation = flume.simulation();
     const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
-    double integral = 0.0, correction = 0.0, walls = 0.0, dissipation = 0.0, worst_identity = 0.0;
-    while (simulation.time() < 0.8 - 1e-12) {
-      const double dt = simulation.step(0.8);
-      const EnergyExchange e = simulation.energy_exchange();
-      const double scale = std::abs(e.plain_fluid_pressure_power) + std::abs(e.plain_fluid_compression);
-      worst_identity =
-          std::max(worst_identity, std::abs(e.plain_fluid_pressure_power + e.plain_fluid_compression) / scale);
-      integral += dt * e.total();
-      correction += dt * e.kernel_correction();
-      walls += dt * e.walls();
-      dissipation += dt * e.density_dissipation();
-    }
+    const auto [integral, correction, walls, dissipation, worst_identity, worst_correction] =
+        integrate_exchange(simulation, 0.8);
+    (void)worst_correction;
     const double change = simulation.energy().mechanical_total() - start;
     std::printf("closed tank, dp = 0.02 m, one period, density filter every %d steps, of the wave's energy %.4f "
                 "J/m: change %+.4f, rates' integral %+.4f (CSPM %+.4f, walls %+.4f, U* dissipation %+.4f); plain "
@@ -144,4 +159,34 @@ TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the bu
       REQUIRE(std::abs(change - integral) < 0.05 * wave);
     }
   }
+}
+
+TEST_CASE("Energy exchange: with CSPM only in the reconstruction's gradient the pair forces add no energy",
+          "[energy]") {
+  // sph.kernel_correction = "cspm-gradient": plain gradients in both equations, so the pair forces'
+  // power and the compression work cancel pair by pair and CSPM's gain (the default's largest source,
+  // +1.7 of the 2.2 closed tank's 6.26 J/m over ten periods at dp = 0.01 m) is gone; CSPM stays in
+  // the pressure gradient along which U*'s dissipation is reconstructed. With the density filter off
+  // the energy may then only fall, and by what U*'s jump and the walls take.
+  CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
+  config.sph.dp_m = 0.02;
+  config.sph.density_filter_interval = 0;
+  config.sph.kernel_correction = KernelCorrection::gradient;
+  config.sph.riemann_reconstruction = RiemannReconstruction::linear;
+  FlumeCase flume(config);
+  Simulation& simulation = flume.simulation();
+  const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
+  const auto [integral, correction, walls, dissipation, worst_identity, worst_correction] =
+      integrate_exchange(simulation, 0.8);
+  const double change = simulation.energy().mechanical_total() - start;
+  std::printf("closed tank, dp = 0.02 m, one period, cspm-gradient + linear U*, of the wave's energy %.4f J/m: change "
+              "%+.4f, rates' integral %+.4f (CSPM %+.1e, walls %+.4f, U* dissipation %+.4f); largest CSPM share of "
+              "the pressure power %.1e, plain pair identity %.1e\n",
+              wave, change / wave, integral / wave, correction / wave, walls / wave, dissipation / wave,
+              worst_correction, worst_identity);
+  REQUIRE(worst_correction < 1e-10);  // sums of opposite terms: rounding only
+  REQUIRE(worst_identity < 1e-9);  // (1.2e-10 measured: a step where both sums are small)
+  REQUIRE(dissipation < 0.0);
+  REQUIRE(change < 0.0);
+  REQUIRE(std::abs(change - integral) < 0.01 * wave);
 }
