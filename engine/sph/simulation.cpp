@@ -64,6 +64,18 @@ SchemeVariant make_scheme(const SolverSettings& c, Real h) {
       viscosity, hydrostatic};
 }
 
+// Calls pass(A{}, B{}) with std::true_type / std::false_type for the two run-time flags, so the
+// pair loops get them as template arguments.
+template <class Pass>
+void with_flags(bool a, bool b, Pass&& pass) {
+  using yes = std::true_type;
+  using no = std::false_type;
+  if (a)
+    b ? pass(yes{}, yes{}) : pass(yes{}, no{});
+  else
+    b ? pass(no{}, yes{}) : pass(no{}, no{});
+}
+
 const char* kind_name(ParticleKind k) {
   switch (k) {
     case ParticleKind::fluid: return "fluid";
@@ -296,30 +308,19 @@ void Simulation::run_pass(bool momentum) {
               // the bench flume's time).
               if (momentum)
                 timers_.time(momentum_phase, [&] {
-                  auto momentum_pass = [&](auto corrected, auto with_gradient) {
+                  with_flags(impl.corrected_momentum, impl.pressure_gradient, [&](auto corrected, auto with_gradient) {
                     compute_momentum<decltype(with_gradient)::value, decltype(corrected)::value>(
                         kernel, scheme, search_, p, fields, gravity_);
-                  };
-                  using yes = std::true_type;
-                  using no = std::false_type;
-                  if (impl.corrected_momentum)
-                    impl.pressure_gradient ? momentum_pass(yes{}, yes{}) : momentum_pass(yes{}, no{});
-                  else
-                    impl.pressure_gradient ? momentum_pass(no{}, yes{}) : momentum_pass(no{}, no{});
+                  });
                 });
               else
                 timers_.time(continuity_phase, [&] {
-                  auto continuity = [&](auto corrected, auto with_gradient) {
-                    compute_continuity<decltype(corrected)::value, decltype(with_gradient)::value>(
-                        kernel, scheme, search_, p, fields, impl.kernel_correction, impl.correction_limits,
-                        next_correction_);
-                  };
-                  using yes = std::true_type;
-                  using no = std::false_type;
-                  if (impl.corrected_continuity)
-                    impl.pressure_gradient ? continuity(yes{}, yes{}) : continuity(yes{}, no{});
-                  else
-                    impl.pressure_gradient ? continuity(no{}, yes{}) : continuity(no{}, no{});
+                  with_flags(impl.corrected_continuity, impl.pressure_gradient,
+                             [&](auto corrected, auto with_gradient) {
+                               compute_continuity<decltype(corrected)::value, decltype(with_gradient)::value>(
+                                   kernel, scheme, search_, p, fields, impl.kernel_correction,
+                                   impl.correction_limits, next_correction_);
+                             });
                   if (impl.kernel_correction)
                     for (std::size_t k = 0; k < p.size(); ++k)
                       if (is_fluid(p.kind[k])) p.gradient_correction[k] = next_correction_[k];
