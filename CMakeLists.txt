@@ -53,6 +53,16 @@ enable_testing()
 find_package(Catch2 2 REQUIRED)
 add_library(flumelab_catch_main STATIC tests/catch_main.cpp)
 target_link_libraries(flumelab_catch_main PUBLIC Catch2::Catch2)
+# The runner's own speed does not matter (the tests' code is compiled as configured): without
+# optimisation it compiles in half the time (7.7 s instead of 14.6 s of CPU).
+target_compile_options(flumelab_catch_main PRIVATE -O0)
+
+# Every engine and case file parses Eigen and the same standard headers (1.2 s for <Eigen/Core>
+# alone): each library parses them once (a precompiled header), not once per file.
+function(flumelab_precompile_common target)
+  target_precompile_headers(${target} PRIVATE <Eigen/Core> <algorithm> <cmath> <cstdio> <filesystem>
+                            <fstream> <sstream> <stdexcept> <string> <vector>)
+endfunction()
 
 add_subdirectory(engine)
 if(EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)

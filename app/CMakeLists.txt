@@ -2,6 +2,7 @@
 # run directories and their series (CSV and HDF5), checkpoints, reflection reports. The GUI and the headless commands share it.
 file(GLOB FLUMELAB_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/*.cpp)
 add_library(flumelab_case STATIC ${FLUMELAB_CASE_SOURCES})
+flumelab_precompile_common(flumelab_case)
 target_include_directories(flumelab_case PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(flumelab_case PUBLIC flumelab_engine PkgConfig::FLUMELAB_HDF5 PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(flumelab_case PRIVATE -Wall -Wextra)
@@ -20,6 +21,7 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/case/run_file.cpp APPEND PROPERT
 # from their runs' probe series.
 file(GLOB FLUMELAB_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 add_library(flumelab_validation STATIC ${FLUMELAB_VALIDATION_SOURCES})
+flumelab_precompile_common(flumelab_validation)
 target_link_libraries(flumelab_validation PUBLIC flumelab_case)
 target_compile_options(flumelab_validation PRIVATE -Wall -Wextra)
 target_compile_definitions(flumelab_validation PRIVATE FLUMELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -36,6 +38,7 @@ target_compile_options(flumelab_visual PRIVATE -Wall -Wextra)
 # glXGetProcAddressARB shim from every executable that links it.
 file(GLOB FLUMELAB_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(flumelab_commands STATIC ${FLUMELAB_COMMAND_SOURCES})
+flumelab_precompile_common(flumelab_commands)
 target_link_libraries(flumelab_commands PUBLIC flumelab_validation flumelab_visual flumelab_case flumelab_render)
 target_compile_options(flumelab_commands PRIVATE -Wall -Wextra)
 # Open MPI (Debian libopenmpi-dev) is optional: with it `mpirun -np N flumelab sweep` spreads the

@@ -6,6 +6,7 @@ file(GLOB FLUMELAB_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/waves/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(flumelab_engine STATIC ${FLUMELAB_ENGINE_SOURCES})
+flumelab_precompile_common(flumelab_engine)
 target_include_directories(flumelab_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(flumelab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # The engine's loops own the threads (OpenMP in the passes). Eigen's own OpenMP products (the

@@ -41,14 +41,32 @@ build_project() {
 
 # The fast tests once more, built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-sanitize/, -O1 with line tables, -g1: the reports keep files and lines): any report fails the run.
+# The sanitizers make the solver's loops 8 times slower (Verlet lists: 0.8 s -> 6.6 s; ASan alone
+# 3.6 s, UBSan alone 3.1 s), so five fast tests whose time is many steps of code that other fast
+# tests already run under the sanitizers are left out here (343 of the tier's 833 test-seconds at
+# stop 37, about 170 s of CI); they still run in the fast tier above:
+FLUMELAB_SANITIZE_SKIP=(
+  # the window in Xvfb for 2.4 simulated seconds (101 s); the key-press test keeps the window's loop
+  "flumelab gui in a virtual display shows the field and the panels and saves frame"
+  # four periods of the second mode (94 s); the start-field code runs in the first mode's tests
+  "The second sloshing mode: its start field"
+  # two runs of a period (67 s); the cspm-gradient exchange test runs the same exchange sums
+  "Energy exchange: the plain pair terms trade energy exactly"
+  # the hydrostatic cases again with other settings (47 s); "validate --case" runs the same code
+  "validate --method paper runs the paper's configuration"
+  # five nonlinear solves (34 s); "volume and energy are conserved" runs the same solver
+  "Nonlinear tank: the steep wave is spectrally converged"
+)
 FLUMELAB_SANITIZE_BUILD="${FLUMELAB_SANITIZE_BUILD:-$FLUMELAB_ROOT/build-sanitize}"
 sanitized_fast_tests() {
   cmake -S "$FLUMELAB_ROOT" -B "$FLUMELAB_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -ffp-contract=off" -DFLUMELAB_SANITIZE=ON
   cmake --build "$FLUMELAB_SANITIZE_BUILD" -j 2
+  local skip
+  skip="$(IFS='|'; echo "${FLUMELAB_SANITIZE_SKIP[*]}")"
   (cd "$FLUMELAB_SANITIZE_BUILD" &&
     ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
     LSAN_OPTIONS="suppressions=$FLUMELAB_ROOT/tests/sanitizer-suppressions/lsan.txt" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --output-on-failure -j 2 --timeout 1500 -L fast)
+    ctest --output-on-failure -j 2 --timeout 1500 -L fast -E "$skip")
 }
