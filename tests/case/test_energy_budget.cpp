@@ -50,6 +50,7 @@ CaseConfig sloshing_config(double velocity, double alpha, KernelCorrection corre
 struct ExchangeIntegral {
   double integral = 0.0, correction = 0.0, walls = 0.0, dissipation = 0.0;
   double worst_identity = 0.0, worst_correction = 0.0;
+  double peak_kinetic = 0.0;  // the largest kinetic energy at a step's end
 };
 
 ExchangeIntegral integrate_exchange(Simulation& simulation, double until) {
@@ -65,6 +66,7 @@ ExchangeIntegral integrate_exchange(Simulation& simulation, double until) {
     r.correction += dt * e.kernel_correction();
     r.walls += dt * e.walls();
     r.dissipation += dt * e.density_dissipation();
+    r.peak_kinetic = std::max(r.peak_kinetic, simulation.energy().kinetic);
   }
   return r;
 }
@@ -138,9 +140,10 @@ TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the bu
     FlumeCase flume(config);
     Simulation& simulation = flume.simulation();
     const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
-    const auto [integral, correction, walls, dissipation, worst_identity, worst_correction] =
+    const auto [integral, correction, walls, dissipation, worst_identity, worst_correction, peak_kinetic] =
         integrate_exchange(simulation, 0.8);
     (void)worst_correction;
+    (void)peak_kinetic;
     const double change = simulation.energy().mechanical_total() - start;
     std::printf("closed tank, dp = 0.02 m, one period, density filter every %d steps, of the wave's energy %.4f "
                 "J/m: change %+.4f, rates' integral %+.4f (CSPM %+.4f, walls %+.4f, U* dissipation %+.4f); plain "
@@ -176,8 +179,9 @@ TEST_CASE("Energy exchange: with CSPM only in the reconstruction's gradient the 
   FlumeCase flume(config);
   Simulation& simulation = flume.simulation();
   const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
-  const auto [integral, correction, walls, dissipation, worst_identity, worst_correction] =
+  const auto [integral, correction, walls, dissipation, worst_identity, worst_correction, peak_kinetic] =
       integrate_exchange(simulation, 0.8);
+  (void)peak_kinetic;
   const double change = simulation.energy().mechanical_total() - start;
   std::printf("closed tank, dp = 0.02 m, one period, cspm-gradient + linear U*, of the wave's energy %.4f J/m: change "
               "%+.4f, rates' integral %+.4f (CSPM %+.1e, walls %+.4f, U* dissipation %+.4f); largest CSPM share of "
@@ -189,4 +193,52 @@ TEST_CASE("Energy exchange: with CSPM only in the reconstruction's gradient the 
   REQUIRE(dissipation < 0.0);
   REQUIRE(change < 0.0);
   REQUIRE(std::abs(change - integral) < 0.01 * wave);
+}
+
+TEST_CASE("Forty periods in the closed tank: where the wave's energy goes period by period", "[energy][long]") {
+  // validate --case sloshing-40 (dp = 0.01 m, 41 periods of 0.8 s) with the exchange's rates
+  // integrated over each period, for the default and for the linear reconstruction of U*, each beside
+  // the same tank at rest (its own drift, the baseline of E - E0). Stop 39: the default's loss does not
+  // change after period 20; it is the steady balance of U*'s dissipation (-3 to -4 % of the wave's
+  // energy each period) and CSPM's gain (+2.5 to +3.5 %). About 6 min per run on one core.
+  struct Setting {
+    const char* name;
+    RiemannReconstruction reconstruction;
+  };
+  for (const Setting setting : {Setting{"default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
+    std::vector<std::vector<double>> rows[2];
+    double wave = 0.0;
+    for (const bool at_rest : {false, true}) {
+      CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
+      config.sph.riemann_reconstruction = setting.reconstruction;
+      if (at_rest) config.water.sloshing_velocity_m_s = 0.0;
+      FlumeCase flume(config);
+      Simulation& simulation = flume.simulation();
+      if (!at_rest) wave = simulation.energy().kinetic;
+      const double start = simulation.energy().mechanical_total();
+      double last = start;
+      for (int period = 1; period <= 40; ++period) {
+        const ExchangeIntegral r = integrate_exchange(simulation, 0.8 * period);
+        const double now = simulation.energy().mechanical_total();
+        rows[at_rest].push_back({(now - start) / wave, r.peak_kinetic / wave, (now - last) / wave, r.integral / wave,
+                                 r.correction / wave, r.walls / wave, r.dissipation / wave});
+        last = now;
+      }
+    }
+    std::printf("closed tank, dp = 0.01 m, %s, of the wave's energy %.4f J/m (the tank at rest in brackets)\n"
+                "period  E - E0           peak kinetic     per period: change  rates   CSPM     walls    U*       "
+                "filter and rest\n",
+                setting.name, wave);
+    for (int k = 0; k < 40; ++k) {
+      const auto& w = rows[0][k];
+      const auto& rest = rows[1][k];
+      if (k < 3 || k % 5 == 4)
+        std::printf("%4d  %+8.4f (%+7.4f)  %7.4f (%6.4f)   %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f\n", k + 1, w[0],
+                    rest[0], w[1], rest[1], w[2], w[3], w[4], w[5], w[6], w[2] - w[3]);
+      // The rates account for each period's change but for the density filter's jumps and the time
+      // integration (0.2-0.6 % of the wave's energy per period measured); 1 % allowed.
+      CHECK(std::abs(w[2] - w[3]) < 0.01);
+      CHECK(w[6] < 0.0);  // U*'s jump only dissipates
+    }
+  }
 }
