@@ -211,8 +211,19 @@ std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config,
   const PeriodStatistics sph_late = period_statistics(gauges.columns.at(0), sph_eta, 10, 30);
   const PeriodStatistics exact_early = period_statistics(exact.time, exact.gauge_elevation[0], 10, 10);
   const PeriodStatistics exact_late = period_statistics(exact.time, exact.gauge_elevation[0], 10, 30);
-  if (sph_late.periods < 10 || exact_late.periods < 10)
-    throw std::runtime_error(run_directory + ": fewer than 40 whole periods at gauge " + gauge->name);
+  if (exact_late.periods < 10)  // the inviscid reference keeps its wave: a bug, not a result
+    throw std::runtime_error(config.case_info.name + ": the reference has fewer than 40 whole periods at gauge " +
+                             gauge->name);
+  // A wave the scheme has lost (or whose mean level has sunk below the record's mean, as with CSPM
+  // in the continuity equation) has no ten whole periods after its 30th up-crossing: its late rows
+  // are not measured and the judged ratio fails, beside every other case's rows.
+  const bool late_measured = sph_late.periods >= 10;
+  if (!late_measured)
+    std::fprintf(stderr,
+                 "flumelab validate: %s: gauge %s has %d of 10 whole periods after its 30th up-crossing; the rows "
+                 "of periods 30-40 are not measured and their ratio fails\n",
+                 run_directory.c_str(), gauge->name.c_str(), std::max(sph_late.periods, 0));
+  const double late_range = late_measured ? sph_late.range : std::nan("");
   std::vector<ValidationRow> rows;
   char where_text[64];
   std::snprintf(where_text, sizeof where_text, "%s (%.3f m from the right wall)", gauge->name.c_str(),
@@ -222,17 +233,18 @@ std::vector<ValidationRow> validate_long_sloshing_tank(const CaseConfig& config,
                             sph_early.range, tol.antinode_range);
   early.reference = "fully nonlinear potential flow";
   rows.push_back(report_only(early));
-  ValidationRow late = row(name, where + " surface range, periods 30-40 (m)", exact_late.range, std::nan(""),
-                           sph_late.range, tol.antinode_range);
+  ValidationRow late = row(name, where + " surface range, periods 30-40 (m)", exact_late.range,
+                           std::nan(""), late_range, tol.antinode_range);
   late.reference = "fully nonlinear potential flow";
   rows.push_back(report_only(late));
-  ValidationRow ratio = row(name, where + " range, periods 30-40 / 10-20", exact_late.range / exact_early.range,
-                            std::nan(""), sph_late.range / sph_early.range, tol.long_run_antinode);
+  ValidationRow ratio = row(name, where + " range, periods 30-40 / 10-20",
+                            exact_late.range / exact_early.range, std::nan(""), late_range / sph_early.range,
+                            tol.long_run_antinode);
   ratio.reference = "fully nonlinear potential flow";
   rows.push_back(ratio);
   // Reported: a standing wave's period depends on its height, so a wave that lost height has its period.
-  ValidationRow period = row(name, where + " period, periods 30-40 (s)", exact_late.period, std::nan(""),
-                             sph_late.period, tol.sloshing_period);
+  ValidationRow period = row(name, where + " period, periods 30-40 (s)", exact_late.period,
+                             std::nan(""), late_measured ? sph_late.period : std::nan(""), tol.sloshing_period);
   period.reference = "fully nonlinear potential flow";
   rows.push_back(report_only(period));
   add_conservation_rows(rows, name, run_directory, config.time.duration_s - linear_period, config.time.duration_s, tol);
