@@ -200,12 +200,13 @@ TEST_CASE("Forty periods in the closed tank: where the wave's energy goes period
   // integrated over each period, for the default and for the linear reconstruction of U*, each beside
   // the same tank at rest (its own drift, the baseline of E - E0). Stop 39: the default's loss does not
   // change after period 20; it is the steady balance of U*'s dissipation (-3 to -4 % of the wave's
-  // energy each period) and CSPM's gain (+2.5 to +3.5 %). About 6 min per run on one core.
+  // energy each period) and CSPM's gain (+2.4 to +3.3 %). About 6 min per run on one core.
   struct Setting {
     const char* name;
     RiemannReconstruction reconstruction;
   };
-  for (const Setting setting : {Setting{"default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
+  for (const Setting setting :
+       {Setting{"default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
     std::vector<std::vector<double>> rows[2];
     double wave = 0.0;
     for (const bool at_rest : {false, true}) {
