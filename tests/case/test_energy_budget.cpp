@@ -140,10 +140,9 @@ TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the bu
     FlumeCase flume(config);
     Simulation& simulation = flume.simulation();
     const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
-    const auto [integral, correction, walls, dissipation, worst_identity, worst_correction, peak_kinetic] =
-        integrate_exchange(simulation, 0.8);
-    (void)worst_correction;
-    (void)peak_kinetic;
+    const ExchangeIntegral r = integrate_exchange(simulation, 0.8);
+    const double integral = r.integral, correction = r.correction, walls = r.walls, dissipation = r.dissipation,
+                 worst_identity = r.worst_identity;
     const double change = simulation.energy().mechanical_total() - start;
     std::printf("closed tank, dp = 0.02 m, one period, density filter every %d steps, of the wave's energy %.4f "
                 "J/m: change %+.4f, rates' integral %+.4f (CSPM %+.4f, walls %+.4f, U* dissipation %+.4f); plain "
@@ -179,9 +178,9 @@ TEST_CASE("Energy exchange: with CSPM only in the reconstruction's gradient the 
   FlumeCase flume(config);
   Simulation& simulation = flume.simulation();
   const double start = simulation.energy().mechanical_total(), wave = simulation.energy().kinetic;
-  const auto [integral, correction, walls, dissipation, worst_identity, worst_correction, peak_kinetic] =
-      integrate_exchange(simulation, 0.8);
-  (void)peak_kinetic;
+  const ExchangeIntegral r = integrate_exchange(simulation, 0.8);
+  const double integral = r.integral, correction = r.correction, walls = r.walls, dissipation = r.dissipation,
+               worst_identity = r.worst_identity, worst_correction = r.worst_correction;
   const double change = simulation.energy().mechanical_total() - start;
   std::printf("closed tank, dp = 0.02 m, one period, cspm-gradient + linear U*, of the wave's energy %.4f J/m: change "
               "%+.4f, rates' integral %+.4f (CSPM %+.1e, walls %+.4f, U* dissipation %+.4f); largest CSPM share of "
@@ -205,9 +204,13 @@ TEST_CASE("Forty periods in the closed tank: where the wave's energy goes period
     const char* name;
     RiemannReconstruction reconstruction;
   };
+  // One period, in units of the wave's starting energy.
+  struct PeriodRow {
+    double drift, peak_kinetic, change, rates, correction, walls, dissipation;
+  };
   for (const Setting setting :
        {Setting{"default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
-    std::vector<std::vector<double>> rows[2];
+    std::vector<PeriodRow> rows[2];
     double wave = 0.0;
     for (const bool at_rest : {false, true}) {
       CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
@@ -231,15 +234,17 @@ TEST_CASE("Forty periods in the closed tank: where the wave's energy goes period
                 "filter and rest\n",
                 setting.name, wave);
     for (int k = 0; k < 40; ++k) {
-      const auto& w = rows[0][k];
-      const auto& rest = rows[1][k];
+      const PeriodRow& w = rows[0][k];
+      const PeriodRow& rest = rows[1][k];
+      // The density filter's jumps and the time integration: what the rates do not account for.
+      const double unaccounted = w.change - w.rates;
       if (k < 3 || k % 5 == 4)
-        std::printf("%4d  %+8.4f (%+7.4f)  %7.4f (%6.4f)   %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f\n", k + 1, w[0],
-                    rest[0], w[1], rest[1], w[2], w[3], w[4], w[5], w[6], w[2] - w[3]);
-      // The rates account for each period's change but for the density filter's jumps and the time
-      // integration (0.2-0.6 % of the wave's energy per period measured); 1 % allowed.
-      CHECK(std::abs(w[2] - w[3]) < 0.01);
-      CHECK(w[6] < 0.0);  // U*'s jump only dissipates
+        std::printf("%4d  %+8.4f (%+7.4f)  %7.4f (%6.4f)   %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f %+8.4f\n", k + 1, w.drift,
+                    rest.drift, w.peak_kinetic, rest.peak_kinetic, w.change, w.rates, w.correction, w.walls,
+                    w.dissipation, unaccounted);
+      // 0.2-0.6 % of the wave's energy per period measured; 1 % allowed.
+      CHECK(std::abs(unaccounted) < 0.01);
+      CHECK(w.dissipation < 0.0);  // U*'s jump only dissipates
     }
   }
 }
