@@ -3,8 +3,10 @@
 
 #include "engine/analysis/flow_measures.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace flumelab {
@@ -22,34 +24,80 @@ double case_water_area(const FlumeCase& flume) {
   return area;
 }
 
-namespace {
-
-const std::vector<std::string>& energy_columns() {
+// Every column the writer knows, in the order a new file has them. The last two (since stop 42)
+// are the density filter's and particle shifting's jumps in kinetic + potential + internal energy,
+// summed over the run (EnergyBudget::filter_change, shifting_change): total_J_per_m less both is
+// what the pair terms' rates changed.
+const std::vector<std::string>& energy_column_names() {
   static const std::vector<std::string> columns = {
       "kinetic_J_per_m",  "potential_J_per_m", "internal_J_per_m", "internal_eq10_J_per_m", "viscous_dissipation_J_per_m",
-      "wall_work_J_per_m", "total_J_per_m",    "water_area_m2",    "fluid_volume_m2"};
+      "wall_work_J_per_m", "total_J_per_m",    "water_area_m2",    "fluid_volume_m2",       "density_filter_J_per_m",
+      "shifting_J_per_m"};
   return columns;
+}
+
+std::vector<std::size_t> energy_column_selection(const std::string& header, const std::string& path) {
+  std::vector<std::size_t> selected;
+  const auto& all = energy_column_names();
+  if (header.rfind("time_s", 0) != 0) {
+    for (std::size_t k = 0; k < all.size(); ++k) selected.push_back(k);
+    return selected;
+  }
+  std::stringstream fields(header.substr(6));
+  std::string name;
+  while (std::getline(fields, name, ',')) {
+    if (!name.empty() && name.back() == '\r') name.pop_back();
+    if (name.empty()) continue;
+    const auto found = std::find(all.begin(), all.end(), name);
+    if (found == all.end())
+      throw std::runtime_error(path + ": the resumed energy table has a column \"" + name +
+                               "\" that this version does not write");
+    selected.push_back(static_cast<std::size_t>(found - all.begin()));
+  }
+  return selected;
+}
+
+namespace {
+
+std::vector<std::size_t> resumed_columns(const std::string& path) {
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  return energy_column_selection(header, path);
 }
 
 }  // namespace
 
 EnergySeriesWriter::EnergySeriesWriter(const std::string& path, const FlumeCase& flume, bool append,
                                        RunFileWriter* run_file)
-    : path_(path), out_(path, append ? std::ios::app : std::ios::trunc), flume_(flume), run_file_(run_file) {
+    : path_(path), flume_(flume), run_file_(run_file) {
+  if (append) {
+    columns_ = resumed_columns(path);
+  } else {
+    for (std::size_t k = 0; k < energy_column_names().size(); ++k) columns_.push_back(k);
+  }
+  out_.open(path, append ? std::ios::app : std::ios::trunc);
+  std::vector<std::string> names;
+  for (std::size_t k : columns_) names.push_back(energy_column_names()[k]);
   if (!append) {
     out_ << "time_s";
-    for (const auto& c : energy_columns()) out_ << ',' << c;
+    for (const auto& c : names) out_ << ',' << c;
     out_ << '\n';
   }
   out_ << std::setprecision(12);
   if (!out_) throw std::runtime_error(path_ + ": cannot be written");
-  if (run_file_) run_file_->begin_series("/energy", energy_columns(), {});
+  if (run_file_) run_file_->begin_series("/energy", names, {});
 }
 
 void EnergySeriesWriter::on_output(const Simulation& simulation, int) {
   const EnergyBudget e = simulation.energy();
-  const std::vector<double> row = {e.kinetic,   e.potential,         e.internal, e.internal_eq10, e.viscous_dissipation,
-                                   e.wall_work, e.mechanical_total(), case_water_area(flume_), fluid_volume(simulation)};
+  const double all[] = {e.kinetic,         e.potential,          e.internal,
+                        e.internal_eq10,     e.viscous_dissipation, e.wall_work,
+                        e.mechanical_total(), case_water_area(flume_), fluid_volume(simulation),
+                        e.filter_change,     e.shifting_change};
+  static_assert(sizeof all / sizeof all[0] == 11, "one value per energy column");
+  std::vector<double> row;
+  for (std::size_t k : columns_) row.push_back(all[k]);
   out_ << simulation.time();
   for (double v : row) out_ << ',' << v;
   out_ << '\n';

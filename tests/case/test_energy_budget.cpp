@@ -7,6 +7,7 @@
 // by a few per cent within a period; without it the scheme may only lose energy.
 #include "app/case/preset_file.hpp"
 #include "app/validation/validation_cases.hpp"
+#include "app/case/energy_series.hpp"
 #include "app/case/flume_case.hpp"
 #include "engine/sph/simulation.hpp"
 
@@ -14,7 +15,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace flumelab;
 
@@ -52,6 +61,26 @@ struct ExchangeIntegral {
   double worst_identity = 0.0, worst_correction = 0.0;
   double peak_kinetic = 0.0;  // the largest kinetic energy at a step's end
 };
+
+// The energy.csv row EnergySeriesWriter writes for the case's present state, by column name.
+std::map<std::string, double> energy_csv_row(const FlumeCase& flume) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("flumelab-energy-row-" + std::to_string(::getpid()) + ".csv")).string();
+  {
+    EnergySeriesWriter writer(path, flume);
+    writer.on_output(flume.simulation(), 0);
+  }
+  std::ifstream in(path);
+  std::string header, values;
+  std::getline(in, header);
+  std::getline(in, values);
+  std::filesystem::remove(path);
+  std::stringstream names(header), numbers(values);
+  std::map<std::string, double> row;
+  std::string name, number;
+  while (std::getline(names, name, ',') && std::getline(numbers, number, ',')) row[name] = std::stod(number);
+  return row;
+}
 
 ExchangeIntegral integrate_exchange(Simulation& simulation, double until) {
   ExchangeIntegral r;
@@ -169,6 +198,39 @@ TEST_CASE("Energy exchange: the plain pair terms trade energy exactly and the bu
     // The rates are taken at each step's end (a rectangle rule): 0.04 % of the wave's energy at
     // dp = 0.01 m over ten periods; 1 % allowed here.
     REQUIRE(std::abs(rates_change - r.integral) < 0.01 * wave);
+    // energy.csv carries both jumps, so a user can close the same budget from a run's files.
+    const std::map<std::string, double> row = energy_csv_row(flume);
+    CHECK(row.at("density_filter_J_per_m") == Approx(end.filter_change).margin(1e-11 * wave));
+    CHECK(row.at("shifting_J_per_m") == Approx(end.shifting_change).margin(1e-11 * wave));
+    CHECK(row.at("total_J_per_m") == Approx(end.mechanical_total()).epsilon(1e-10));
+  }
+}
+
+TEST_CASE("energy.csv: a resumed run keeps its file's columns, and an unknown column is refused", "[energy]") {
+  const std::vector<std::string>& all = energy_column_names();
+  REQUIRE(all.size() == 11);
+  CHECK(all[9] == "density_filter_J_per_m");
+  CHECK(all[10] == "shifting_J_per_m");
+  // A run begun before the jumps were written (stop 41 and earlier) goes on with its nine columns.
+  const std::string old_header =
+      "time_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,internal_eq10_J_per_m,viscous_dissipation_J_per_m,"
+      "wall_work_J_per_m,total_J_per_m,water_area_m2,fluid_volume_m2";
+  const std::vector<std::size_t> old_columns = energy_column_selection(old_header, "runs/x/energy.csv");
+  REQUIRE(old_columns.size() == 9);
+  for (std::size_t k = 0; k < old_columns.size(); ++k) CHECK(old_columns[k] == k);
+  // The present header, with a CRLF line end, selects every column; an empty file too.
+  std::string header = "time_s";
+  for (const std::string& name : all) header += "," + name;
+  CHECK(energy_column_selection(header + "\r", "e.csv").size() == all.size());
+  CHECK(energy_column_selection("", "e.csv").size() == all.size());
+  // A column this version does not write: the message names the file and the column.
+  try {
+    energy_column_selection("time_s,kinetic_J_per_m,enstrophy_per_m", "runs/x/energy.csv");
+    FAIL("an unknown column was accepted");
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    CHECK(message.find("runs/x/energy.csv") != std::string::npos);
+    CHECK(message.find("enstrophy_per_m") != std::string::npos);
   }
 }
 
