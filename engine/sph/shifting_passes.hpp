@@ -50,7 +50,8 @@ inline void prepare_shifting_volumes(const ParticleFields& p, const Real* evalua
 }
 
 // Pass 1: sums of every fluid particle. `volume`: each particle's shifting_volume
-// (prepare_shifting_volumes); `boundary`: the boundary flags (1 for wall particles). speed: the reference speed U, dt: the time the shift stands for.
+// (prepare_shifting_volumes); `boundary`: the boundary flags (1 for wall particles); speed: the
+// reference speed U; dt: the time the shift stands for.
 template <class Kernel>
 void compute_shifting(const Kernel& kernel, const NeighbourSearch& search, const ParticleFields& p, const Real* volume,
                       const Real* boundary, const ShiftingParameters& s, const GradientCorrectionLimits& limits, Real h,
