@@ -71,11 +71,7 @@ std::vector<std::size_t> resumed_columns(const std::string& path) {
 EnergySeriesWriter::EnergySeriesWriter(const std::string& path, const FlumeCase& flume, bool append,
                                        RunFileWriter* run_file)
     : path_(path), flume_(flume), run_file_(run_file) {
-  if (append) {
-    columns_ = resumed_columns(path);
-  } else {
-    for (std::size_t k = 0; k < energy_column_names().size(); ++k) columns_.push_back(k);
-  }
+  columns_ = append ? resumed_columns(path) : energy_column_selection("", path);  // "": a new file, every column
   out_.open(path, append ? std::ios::app : std::ios::trunc);
   std::vector<std::string> names;
   for (std::size_t k : columns_) names.push_back(energy_column_names()[k]);
