@@ -218,8 +218,8 @@ std::vector<ParameterSpec> make_table() {
           "a Taylor step to the new positions; none: particles move with the flow only",
           [](C& c) -> ParticleShifting& { return c.sph.shifting; }),
       number<C>("sph.shifting_coefficient", "Shifting coefficient", "", 0.0, 20.0,
-                "A in dr = -A h U dt sum_j [1 + 0.2 (W_ij/W(dp))^4] V_j grad W_ij (U the largest fluid speed; V_j "
-                "m/rho of a fluid particle, m/rho0 of a wall particle: its lattice's volume); each shift at most 0.05 dp",
+                "A in dr = -A h U dt sum_j [1 + 0.2 (W_ij/W(dp))^4] V_j grad W_ij (U the largest fluid speed); "
+                "each shift at most 0.05 dp",
                 [](C& c) -> Real& { return c.sph.shifting_coefficient; }),
       integer<C>("sph.shifting_interval", "Shifting interval", 1, 1000,
                  "steps between shifts; a shift stands for that many steps' time",

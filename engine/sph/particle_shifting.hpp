@@ -24,14 +24,6 @@ struct ShiftingParameters {
   Real splash_lambda = 0.2;
 };
 
-// The volume a particle brings to the shifting sum: a fluid particle its m / rho of the step's
-// evaluation; a wall particle its lattice's m / rho0. A wall's density is the one its extrapolated
-// pressure asks for (Adami et al. 2012), not a measure of its fixed spacing: taken as m / rho, the
-// walls of a 0.4 m deep tank look 1 % sparse at the bed and draw the fluid towards them.
-inline Real shifting_volume(bool fluid, Real evaluation_volume, Real mass, Real rest_density) {
-  return fluid ? evaluation_volume : mass / rest_density;
-}
-
 // One pair's weight in the shifting sum, 1 + R (W_ij / W(dp))^4: the tensile-instability term that
 // pushes pairs closer than dp apart (Sun et al. 2017, after Monaghan 2000).
 inline Real shifting_pair_weight(const ShiftingParameters& s, Real kernel_value) {

@@ -24,11 +24,10 @@ struct ShiftingScratch {
   std::vector<Mat> velocity_gradient;   // row a: CSPM-corrected grad of velocity component a
   std::vector<ShiftBand> band;          // of each fluid particle's last shift
   std::vector<Real> density_change;     // of the summation density under the shifts
-  std::vector<Real> volume;             // each particle's shifting_volume
   std::size_t bytes() const {
     return shift.capacity() * sizeof(Vec) + surface_normal.capacity() * sizeof(Vec) + lambda.capacity() * sizeof(Real) +
            velocity_gradient.capacity() * sizeof(Mat) + band.capacity() * sizeof(ShiftBand) +
-           density_change.capacity() * sizeof(Real) + volume.capacity() * sizeof(Real);
+           density_change.capacity() * sizeof(Real);
   }
 };
 
@@ -38,20 +37,8 @@ struct ShiftingSummary {
   Real largest = 0.0;   // m
 };
 
-// Each particle's volume in the shifting sums (shifting_volume) from the step's m / rho, into
-// scratch.volume.
-inline void prepare_shifting_volumes(const ParticleFields& p, const Real* evaluation_volume, Real rest_density,
-                                     ShiftingScratch& scratch) {
-  const std::size_t n = p.size();
-  scratch.volume.resize(n);
-#pragma omp parallel for schedule(static)
-  for (long long k = 0; k < static_cast<long long>(n); ++k)
-    scratch.volume[k] = shifting_volume(is_fluid(p.kind[k]), evaluation_volume[k], p.mass[k], rest_density);
-}
-
-// Pass 1: sums of every fluid particle. `volume`: each particle's shifting_volume
-// (prepare_shifting_volumes); `boundary`: the boundary flags (1 for wall particles); speed: the
-// reference speed U; dt: the time the shift stands for.
+// Pass 1: sums of every fluid particle. `volume` and `boundary` are the step's m/rho and boundary
+// flags (1 for wall particles). speed: the reference speed U, dt: the time the shift stands for.
 template <class Kernel>
 void compute_shifting(const Kernel& kernel, const NeighbourSearch& search, const ParticleFields& p, const Real* volume,
                       const Real* boundary, const ShiftingParameters& s, const GradientCorrectionLimits& limits, Real h,

@@ -519,10 +519,8 @@ void Simulation::shift_particles(Real dt) {
   // The lists and the wall states are those of the step's end point (its continuity pass).
   std::visit(
       [&](const auto& kernel) {
-        prepare_shifting_volumes(particles_, volume_.data(), eos_.rest_density, impl.shifting_scratch);
-        compute_shifting(kernel, search_, particles_, impl.shifting_scratch.volume.data(), boundary_flag_.data(),
-                         impl.shifting, impl.correction_limits, h_, last_speed_, dt, settings_.sph.dp_m,
-                         impl.shifting_scratch);
+        compute_shifting(kernel, search_, particles_, volume_.data(), boundary_flag_.data(), impl.shifting,
+                         impl.correction_limits, h_, last_speed_, dt, settings_.sph.dp_m, impl.shifting_scratch);
         const ShiftingSummary s = apply_shifting(kernel, search_, particles_, impl.shifting, impl.shifting_scratch);
         last_shift_ = {s.interior, s.near_surface, s.surface, s.largest};
       },

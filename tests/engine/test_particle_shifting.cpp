@@ -62,39 +62,3 @@ TEST_CASE("Shifting bands: on and next to the free surface only the part along i
   }
   CHECK(band_shift(ShiftBand::splash, shift, normal).norm() == 0.0);
 }
-
-TEST_CASE("Shifting: a wall's extrapolated density does not draw the fluid towards it", "[shifting]") {
-  // A fluid particle half a spacing above a wall's face: fluid lattice above, three wall rows below,
-  // all at dp, every particle of mass rho0 dp^2 and the fluid at rho0. The walls carry the density
-  // their extrapolated pressure gives, 1 % above rho0, as at the bed of a 0.4 m deep tank. With
-  // their lattice volume the lattice is uniform across the face and the shifting sum vanishes;
-  // with m / rho the walls look 1 % sparse and the sum points into them.
-  const double dp = 0.01, rho0 = 1000.0, mass = rho0 * dp * dp, wall_density = 1.01 * rho0;
-  const WendlandC2Kernel kernel(2.0 * dp);
-  ShiftingParameters s;
-  s.kernel_at_spacing = kernel.value(dp);
-  auto shifting_sum_z = [&](bool lattice_volume) {
-    double sum = 0.0;
-    for (int a = -5; a <= 5; ++a)
-      for (int b = -3; b <= 5; ++b) {  // rows b < 0: the wall, at z = (b + 0.5) dp
-        if (a == 0 && b == 0) continue;
-        const bool fluid = b >= 0;
-        const double density = fluid ? rho0 : wall_density;
-        const double volume = lattice_volume ? shifting_volume(fluid, mass / density, mass, rho0) : mass / density;
-        const double rx = -a * dp, rz = -b * dp;  // r_i - r_j, particle i at the origin
-        const double r = std::hypot(rx, rz);
-        sum += shifting_pair_weight(s, kernel.value(r)) * volume * kernel.gradient_factor(r) * rz;
-      }
-    return sum;
-  };
-  const double lattice = shifting_sum_z(true), extrapolated = shifting_sum_z(false);
-  const Vec shift = shifting_displacement(s, 2.0 * dp, 0.5, 4e-4, dp, 0.0, extrapolated);
-  std::printf("shifting sum across a wall face (z component, 1/m): lattice volume %.2e, m/rho of the walls %.3f "
-              "(a shift of %+.2e dp per step at U = 0.5 m/s, dt = 4e-4 s)\n",
-              lattice, extrapolated, shift.y() / dp);
-  REQUIRE(std::abs(lattice) < 1e-9);
-  REQUIRE(extrapolated > 0.1);   // -A h U dt times it: towards the wall
-  REQUIRE(shift.y() < 0.0);
-  CHECK(shifting_volume(true, 0.98 * dp * dp, mass, rho0) == 0.98 * dp * dp);  // a fluid particle keeps its own
-  CHECK(shifting_volume(false, dp * dp / 1.01, mass, rho0) == Approx(dp * dp));  // a wall its lattice's
-}
