@@ -454,17 +454,17 @@ Real Simulation::step(Real time_limit) {
   const int interval = settings_.sph.density_filter_interval;
   if (interval > 0 && steps_ % interval == 0)
     timers_.time(filter_phase, [&] {
-      const Real before = energy().mechanical_total();
+      const Real before = fluid_energy();
       apply_density_filter();
-      filter_change_ += energy().mechanical_total() - before;
+      filter_change_ += fluid_energy() - before;
     });
   const int shift_every = settings_.sph.shifting_interval;
   if (settings_.sph.shifting != ParticleShifting::none && shift_every > 0 && steps_ % shift_every == 0)
     timers_.time(shifting_phase, [&] {
-      const Real before = energy().mechanical_total();
+      const Real before = fluid_energy();
       shift_particles(dt * shift_every);
       if (!faces_.empty()) return_particles_across_faces(time_);
-      shifting_change_ += energy().mechanical_total() - before;
+      shifting_change_ += fluid_energy() - before;
     });
   timers_.time(guard_phase, [&] { check_guards(); });
   for (auto& motion : motions_)
@@ -559,6 +559,15 @@ void Simulation::check_guards() const {
   else
     m << "field position left the domain";
   throw SimulationFailure(m.str());
+}
+
+Real Simulation::fluid_energy() const {
+  const ParticleFields& p = particles_;
+  return deterministic_sum(p.size(), [&](std::size_t k) {
+    return is_fluid(p.kind[k]) ? p.mass[k] * (0.5 * p.velocity[k].squaredNorm() - gravity_.dot(p.position[k]) +
+                                              eos_.specific_internal_energy(p.density[k]))
+                               : 0.0;
+  });
 }
 
 EnergyBudget Simulation::energy() const {

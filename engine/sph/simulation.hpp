@@ -140,6 +140,9 @@ class Simulation {
   Real internal_eq10_ = 0.0;
   Real viscous_dissipation_ = 0.0;
   Real wall_work_ = 0.0;
+  // Kinetic + potential + internal energy of the fluid in one pass (energy() takes three), taken
+  // before and after each density filter and each shift: what they change.
+  Real fluid_energy() const;
   Real filter_change_ = 0.0;    // EnergyBudget::filter_change
   Real shifting_change_ = 0.0;  // EnergyBudget::shifting_change
   Real max_acceleration_ = 0.0;
