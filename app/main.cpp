@@ -1,4 +1,5 @@
 // flumelab: numerical wave flume and visual lab (command-line entry point).
+#include "app/case/hdf5_file.hpp"
 #include "app/commands/commands.hpp"
 #include "app/visual/case_pictures.hpp"
 
@@ -26,6 +27,7 @@ CLI::Validator finite_number(bool zero_allowed) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flumelab::keep_hdf5_exit_handler_off();
   CLI::App app{"flumelab: SPH numerical wave flume for caisson breakwaters (Tang et al. 2024)"};
   app.require_subcommand(1);
 

@@ -70,6 +70,8 @@ void throw_hdf5_error(const std::string& path, const std::string& object, const 
   throw Hdf5Error(message);
 }
 
+void keep_hdf5_exit_handler_off() { H5dont_atexit(); }
+
 Hdf5Handle& Hdf5Handle::operator=(Hdf5Handle&& other) noexcept {
   if (this != &other) {
     reset();

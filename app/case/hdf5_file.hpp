@@ -104,4 +104,10 @@ class Hdf5File {
 // Throws Hdf5Error "path: object: what: <the library's innermost message>".
 [[noreturn]] void throw_hdf5_error(const std::string& path, const std::string& object, const std::string& what);
 
+// Call first in main(), before any other HDF5 call. At exit, HDF5 1.10.8 closes the files still open,
+// and one whose H5Fclose failed (a full disk) is left half closed: closing it again crashes
+// (SIGSEGV in H5F__close_cb instead of flumelab's exit 1). flumelab closes every file it opens
+// itself, so the library's exit handler has nothing to do, and this turns it off.
+void keep_hdf5_exit_handler_off();
+
 }  // namespace flumelab

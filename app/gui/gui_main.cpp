@@ -1,11 +1,13 @@
 // flumelab-gui: the Dear ImGui front end (also started by `flumelab gui`). Linked without the
 // headless OSMesa library, so VTK and ImGui draw through the window system's OpenGL.
+#include "app/case/hdf5_file.hpp"
 #include "app/gui/gui_app.hpp"
 #include "app/visual/case_pictures.hpp"
 
 #include <CLI/CLI.hpp>
 
 int main(int argc, char** argv) {
+  flumelab::keep_hdf5_exit_handler_off();
   CLI::App app{"flumelab gui: watch and steer a flume live (GLFW + OpenGL 3 + Dear ImGui)"};
   flumelab::GuiOptions options;
   app.add_option("preset", options.preset, "preset file (default: presets/double-perforated-caisson.toml)");

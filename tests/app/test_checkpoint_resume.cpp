@@ -396,30 +396,37 @@ TEST_CASE("A full disk and an unwritable folder are reported with the path and e
           "[slow]") {
   const fs::path dir = scratch("full_disk");
   const fs::path full = dir / "full", locked = dir / "locked";
-  if (!mount_tmpfs(full, "size=1200k")) {
-    WARN("cannot mount a tmpfs here (not root?): the full-disk check did not run");
-    return;
-  }
-  const auto result = run("run " + tiny + " --duration 1.0 --threads 2 --quiet --out " + (full / "run").string());
-  INFO(result.output);
-  CHECK(result.code == 1);
-  CHECK(result.output.find((full / "run").string()) != std::string::npos);
-  CHECK(result.output.find("No space left on device") != std::string::npos);
-  std::printf("full disk (1.2 MB tmpfs): exit %d, %s", result.code, result.output.substr(result.output.rfind("flumelab run")).c_str());
-  // What was written before the disk filled: the last whole run.h5 opens and its rows are intact.
-  if (fs::exists(full / "run" / "run.h5")) {
-    const hid_t f = H5Fopen((full / "run" / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    CHECK(f >= 0);
-    if (f >= 0) {
-      const Dataset values = read_dataset(f, "/probes/wave_gauges/values");
-      CHECK(values.ok);
-      std::printf("after the full disk: run.h5 opens, /probes/wave_gauges holds %llu rows\n",
-                  values.dims.empty() ? 0ULL : static_cast<unsigned long long>(values.dims[0]));
-      H5Fclose(f);
+  // Where the disk fills decides which write fails first: a VTU file, a snapshot's or run.h5's
+  // HDF5 close (HDF5 1.10 then leaves the file half closed, and its exit handler crashed on it), or
+  // the creation of the next file. A sweep of sizes meets each of them.
+  for (int kilobytes = 800; kilobytes <= 1600; kilobytes += 50) {
+    if (!mount_tmpfs(full, "size=" + std::to_string(kilobytes) + "k")) {
+      WARN("cannot mount a tmpfs here (not root?): the full-disk check did not run");
+      return;
     }
+    const auto result = run("run " + tiny + " --duration 1.0 --threads 2 --quiet --out " + (full / "run").string());
+    INFO(kilobytes << " kB tmpfs: " << result.output);
+    CHECK(result.code == 1);
+    CHECK(result.output.find((full / "run").string()) != std::string::npos);
+    CHECK(result.output.find("No space left on device") != std::string::npos);
+    const std::size_t last = result.output.rfind("flumelab run");
+    std::printf("full disk (%d kB tmpfs): exit %d, %s", kilobytes, result.code,
+                last == std::string::npos ? result.output.c_str() : result.output.substr(last).c_str());
+    // What was written before the disk filled: the last whole run.h5 opens and its rows are intact.
+    if (fs::exists(full / "run" / "run.h5")) {
+      const hid_t f = H5Fopen((full / "run" / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      CHECK(f >= 0);
+      if (f >= 0) {
+        const Dataset values = read_dataset(f, "/probes/wave_gauges/values");
+        CHECK(values.ok);
+        std::printf("  run.h5 opens, /probes/wave_gauges holds %llu rows\n",
+                    values.dims.empty() ? 0ULL : static_cast<unsigned long long>(values.dims[0]));
+        H5Fclose(f);
+      }
+    }
+    CHECK(read(full / "run" / "preset.toml").find("[sph]") != std::string::npos);
+    unmount(full);
   }
-  CHECK(read(full / "run" / "preset.toml").find("[sph]") != std::string::npos);
-  unmount(full);
 
   REQUIRE(mount_tmpfs(locked, "ro,size=64k"));
   const auto refused = run("run " + tiny + " --duration 0.1 --quiet --out " + (locked / "run").string());
