@@ -1,6 +1,7 @@
 // Energy budget of the fluid: kinetic, potential and internal (Tait state function, and the
 // time integral of the paper's eq. 10), artificial-viscosity dissipation and moving-wall work.
 #pragma once
+#include "engine/sph/equation_of_state.hpp"
 #include "engine/sph/types.hpp"
 
 namespace flumelab {
@@ -22,6 +23,16 @@ struct EnergyBudget {
   // The same less the filter's and the shifting's jumps: what the pair terms' rates changed.
   Real rates_total() const { return mechanical_total() - filter_change - shifting_change; }
 };
+
+// One fluid particle's share of the budget (J/m): kinetic 1/2 m v^2, potential -m g . r (g points
+// down, so m g z), internal m e(rho).
+inline Real particle_kinetic_energy(Real mass, const Vec& velocity) { return 0.5 * mass * velocity.squaredNorm(); }
+inline Real particle_potential_energy(Real mass, const Vec& gravity, const Vec& position) {
+  return -mass * gravity.dot(position);
+}
+inline Real particle_internal_energy(Real mass, const TaitEquationOfState& eos, Real density) {
+  return mass * eos.specific_internal_energy(density);
+}
 
 // Where the fluid's mechanical energy goes at one instant (W per metre width), from the state of
 // the last continuity pass. The pressure force's power sum m_i v_i . a_i and the compression rate

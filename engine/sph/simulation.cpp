@@ -564,9 +564,10 @@ void Simulation::check_guards() const {
 Real Simulation::fluid_energy() const {
   const ParticleFields& p = particles_;
   return deterministic_sum(p.size(), [&](std::size_t k) {
-    return is_fluid(p.kind[k]) ? p.mass[k] * (0.5 * p.velocity[k].squaredNorm() - gravity_.dot(p.position[k]) +
-                                              eos_.specific_internal_energy(p.density[k]))
-                               : 0.0;
+    if (!is_fluid(p.kind[k])) return 0.0;
+    return particle_kinetic_energy(p.mass[k], p.velocity[k]) +
+           particle_potential_energy(p.mass[k], gravity_, p.position[k]) +
+           particle_internal_energy(p.mass[k], eos_, p.density[k]);
   });
 }
 
@@ -575,13 +576,13 @@ EnergyBudget Simulation::energy() const {
   const std::size_t n = p.size();
   EnergyBudget e;
   e.kinetic = deterministic_sum(n, [&](std::size_t k) {
-    return is_fluid(p.kind[k]) ? 0.5 * p.mass[k] * p.velocity[k].squaredNorm() : 0.0;
+    return is_fluid(p.kind[k]) ? particle_kinetic_energy(p.mass[k], p.velocity[k]) : 0.0;
   });
   e.potential = deterministic_sum(n, [&](std::size_t k) {
-    return is_fluid(p.kind[k]) ? -p.mass[k] * gravity_.dot(p.position[k]) : 0.0;
+    return is_fluid(p.kind[k]) ? particle_potential_energy(p.mass[k], gravity_, p.position[k]) : 0.0;
   });
   e.internal = deterministic_sum(n, [&](std::size_t k) {
-    return is_fluid(p.kind[k]) ? p.mass[k] * eos_.specific_internal_energy(p.density[k]) : 0.0;
+    return is_fluid(p.kind[k]) ? particle_internal_energy(p.mass[k], eos_, p.density[k]) : 0.0;
   });
   e.internal_eq10 = internal_eq10_;
   e.viscous_dissipation = viscous_dissipation_;
