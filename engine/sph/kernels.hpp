@@ -1,4 +1,5 @@
-// Smoothing kernels in 2D: Wendland C2 (Wendland 1995) and the cubic B-spline (Monaghan & Lattanzio 1985).
+// Smoothing kernels in 2D: Wendland C2 and C4 (Wendland 1995; Dehnen & Aly 2012) and the cubic B-spline
+// (Monaghan & Lattanzio 1985).
 #pragma once
 #include "engine/sph/types.hpp"
 
@@ -37,6 +38,41 @@ struct WendlandC2Kernel {
     if (q >= 2.0) return 0.0;
     const Real a = 1.0 - 0.5 * q;
     return gradient_scale * a * a * a;
+  }
+};
+
+// W(r) = alpha_d (1 - q/2)^6 (35 q^2 / 12 + 3 q + 1), q = r/h, support 2h, alpha_d = 9 / (4 pi h^2):
+// smoother than C2 and steadier against pairing with many neighbours (Dehnen & Aly 2012).
+struct WendlandC4Kernel {
+  Real h;
+  Real support;
+  Real factor;
+  Real inverse_h;
+  Real gradient_scale;  // -(7/3) factor / h^2
+  explicit WendlandC4Kernel(Real smoothing_length)
+      : h(smoothing_length), support(2.0 * smoothing_length),
+        factor(9.0 / (4.0 * M_PI * smoothing_length * smoothing_length)), inverse_h(1.0 / smoothing_length),
+        gradient_scale(-(7.0 / 3.0) * factor / (smoothing_length * smoothing_length)) {}
+  Real value(Real r) const {
+    const Real q = r * inverse_h;
+    if (q >= 2.0) return 0.0;
+    const Real a = 1.0 - 0.5 * q;
+    const Real a2 = a * a;
+    return factor * a2 * a2 * a2 * ((35.0 / 12.0) * q * q + 3.0 * q + 1.0);
+  }
+  Real derivative(Real r) const {
+    const Real q = r * inverse_h;
+    if (q >= 2.0) return 0.0;
+    const Real a = 1.0 - 0.5 * q;
+    const Real a2 = a * a;
+    return -(7.0 / 3.0) * factor * a2 * a2 * a * q * (2.0 + 5.0 * q) / h;
+  }
+  Real gradient_factor(Real r) const {
+    const Real q = r * inverse_h;
+    if (q >= 2.0) return 0.0;
+    const Real a = 1.0 - 0.5 * q;
+    const Real a2 = a * a;
+    return gradient_scale * a2 * a2 * a * (2.0 + 5.0 * q);
   }
 };
 

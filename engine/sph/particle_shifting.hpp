@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace flumelab {
 
@@ -22,6 +23,9 @@ struct ShiftingParameters {
   Real surface_lambda = 0.55;
   Real interior_lambda = 0.9;
   Real splash_lambda = 0.2;
+  // A fluid particle closer than this to a boundary particle does not shift (0: all shift). Within
+  // the wall's reach the shifts' part along the wall lowers the still-water-level pressure on it (README).
+  Real wall_gap = 0.0;  // m
 };
 
 // One pair's weight in the shifting sum, 1 + R (W_ij / W(dp))^4: the tensile-instability term that
@@ -34,7 +38,9 @@ inline Real shifting_pair_weight(const ShiftingParameters& s, Real kernel_value)
 
 // The shift of one particle from its weighted gradient sum (gx, gz) = sum_j [..] V_j grad_i W_ij:
 // dr = -A h U dt (gx, gz), at most largest_fraction dp long.
-inline Vec shifting_displacement(const ShiftingParameters& s, Real h, Real speed, Real dt, Real dp, Real gx, Real gz) {
+inline Vec shifting_displacement(const ShiftingParameters& s, Real h, Real speed, Real dt, Real dp, Real gx, Real gz,
+                                Real wall_distance = std::numeric_limits<Real>::infinity()) {
+  if (wall_distance < s.wall_gap) return Vec::Zero();
   Vec shift = -s.coefficient * h * speed * dt * Vec(gx, gz);
   const Real limit = s.largest_fraction * dp;
   const Real length = shift.norm();

@@ -13,6 +13,7 @@
 #include "engine/sph/neighbour_search.hpp"
 #include "engine/sph/particle_shifting.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace flumelab {
@@ -50,20 +51,22 @@ void compute_shifting(const Kernel& kernel, const NeighbourSearch& search, const
   out.velocity_gradient.assign(n, Mat::Zero());
   const Real* xz = p.position.data()->data();
   const Real* v = p.velocity.data()->data();
+  const Real far = 1e30;  // a distance no pair reaches
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < static_cast<long long>(n); ++k) {
     const Index i = static_cast<Index>(k);
     if (!is_fluid(p.kind[i])) continue;
     const Real x_i = xz[2 * i], z_i = xz[2 * i + 1], u_i = v[2 * i], w_i = v[2 * i + 1];
     Real sx = 0, sz = 0, cx = 0, cz = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0;
-    Real uxx = 0, uxz = 0, wxx = 0, wxz = 0;
+    Real uxx = 0, uxz = 0, wxx = 0, wxz = 0, wall_distance = far;
     Index list[NeighbourSearch::list_chunk];
     for (const auto *entry = search.list_begin(i), *end = search.list_end(i); entry < end;
          entry += NeighbourSearch::list_chunk) {
       const long count = NeighbourSearch::decode_list_chunk(i, entry, end, list);
       Real a_sx = 0, a_sz = 0, a_cx = 0, a_cz = 0, a00 = 0, a01 = 0, a10 = 0, a11 = 0;
-      Real a_uxx = 0, a_uxz = 0, a_wxx = 0, a_wxz = 0;
-#pragma omp simd reduction(+ : a_sx, a_sz, a_cx, a_cz, a00, a01, a10, a11, a_uxx, a_uxz, a_wxx, a_wxz)
+      Real a_uxx = 0, a_uxz = 0, a_wxx = 0, a_wxz = 0, a_wall = far;
+#pragma omp simd reduction(+ : a_sx, a_sz, a_cx, a_cz, a00, a01, a10, a11, a_uxx, a_uxz, a_wxx, a_wxz) \
+    reduction(min : a_wall)
       for (long m = 0; m < count; ++m) {
         const long j = list[m];
         const Real rx = x_i - xz[2 * j], rz = z_i - xz[2 * j + 1];
@@ -89,7 +92,9 @@ void compute_shifting(const Kernel& kernel, const NeighbourSearch& search, const
         a_uxz += du * gz;
         a_wxx += dw * gx;
         a_wxz += dw * gz;
+        a_wall = std::min(a_wall, distance + fluid * far);  // nearest boundary particle
       }
+      wall_distance = std::min(wall_distance, a_wall);
       sx += a_sx, sz += a_sz, cx += a_cx, cz += a_cz;
       m00 += a00, m01 += a01, m10 += a10, m11 += a11;
       uxx += a_uxx, uxz += a_uxz, wxx += a_wxx, wxz += a_wxz;
@@ -101,7 +106,7 @@ void compute_shifting(const Kernel& kernel, const NeighbourSearch& search, const
     const Vec colour = correction * Vec(cx, cz);
     const Real colour_length = colour.norm();
     if (colour_length > 1e-12) out.surface_normal[i] = -colour / colour_length;
-    out.shift[i] = shifting_displacement(s, h, speed, dt, dp, sx, sz);
+    out.shift[i] = shifting_displacement(s, h, speed, dt, dp, sx, sz, wall_distance);
     Mat gradient;
     gradient.row(0) = (correction * Vec(uxx, uxz)).transpose();
     gradient.row(1) = (correction * Vec(wxx, wxz)).transpose();

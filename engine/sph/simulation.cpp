@@ -38,12 +38,13 @@ std::vector<std::string> phase_names() {
           "continuity",       "integration", "density_filter",    "shifting", "guards"};
 }
 
-using KernelVariant = std::variant<WendlandC2Kernel, CubicSplineKernel>;
+using KernelVariant = std::variant<WendlandC2Kernel, WendlandC4Kernel, CubicSplineKernel>;
 using SchemeVariant =
     std::variant<RiemannScheme<LowDissipationRiemannSolver>, RiemannScheme<DissipativeRiemannSolver>, DeltaSphScheme>;
 
 KernelVariant make_kernel(const SolverSettings& c, Real h) {
   if (c.sph.kernel == KernelType::cubic_spline) return CubicSplineKernel(h);
+  if (c.sph.kernel == KernelType::wendland_c4) return WendlandC4Kernel(h);
   return WendlandC2Kernel(h);
 }
 
@@ -123,6 +124,7 @@ Simulation::Simulation(SolverSettings settings, ParticleFields particles, Vec do
   implementation_->no_slip = settings_.sph.wall_condition == WallCondition::no_slip;
   implementation_->shifting.coefficient = settings_.sph.shifting_coefficient;
   implementation_->shifting.kernel_at_spacing = kernel_value(settings_.sph.dp_m);
+  implementation_->shifting.wall_gap = settings_.sph.shifting_wall_gap * settings_.sph.dp_m;
   fluid_count_ = particles_.count(ParticleKind::fluid);
   int bodies = 1;
   for (auto b : particles_.body) bodies = std::max(bodies, b + 1);

@@ -7,7 +7,7 @@
 namespace flumelab {
 
 enum class Scheme { riemann, delta_sph };               // paper's Riemann SPH | Molteni-Colagrossi delta-SPH
-enum class KernelType { wendland, cubic_spline };
+enum class KernelType { wendland, wendland_c4, cubic_spline };
 enum class RiemannLimiter { low_dissipation, none };     // Zhang, Hu & Adams (2017) limiter | full dissipation
 // CSPM in the momentum equation | in both | only in the pressure gradient that the reconstructed
 // Riemann dissipation reads (plain gradients in both equations) | off
@@ -43,6 +43,7 @@ struct SphSettings {
   ParticleShifting shifting = ParticleShifting::none;
   Real shifting_coefficient = 2.0;          // A in dr = -A h U dt sum [1 + R (W/W(dp))^4] V grad W
   int shifting_interval = 1;                // steps between shifts (each stands for that many steps' dt)
+  Real shifting_wall_gap = 0.0;             // in dp: fluid particles nearer a boundary particle do not shift
 
   Real smoothing_length() const { return coefh * dp_m; }
 };

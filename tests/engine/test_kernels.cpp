@@ -52,6 +52,10 @@ TEST_CASE("Wendland C2 kernel is normalised on a lattice", "[kernel]") {
   check_kernel<WendlandC2Kernel>("Wendland C2", {{1.3, 2e-2}, {1.5, 1e-2}, {2.0, 1.5e-3}, {2.2, 1e-3}, {2.5, 1e-3}});
 }
 
+TEST_CASE("Wendland C4 kernel is normalised on a lattice", "[kernel]") {
+  check_kernel<WendlandC4Kernel>("Wendland C4", {{2.0, 1.5e-3}, {2.2, 1e-3}, {2.5, 1e-3}});
+}
+
 TEST_CASE("Cubic spline kernel is normalised on a lattice", "[kernel]") {
   check_kernel<CubicSplineKernel>("cubic spline", {{1.3, 1.5e-3}, {1.5, 5e-3}, {2.0, 1e-3}, {2.5, 1e-3}});
 }

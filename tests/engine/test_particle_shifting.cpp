@@ -62,3 +62,18 @@ TEST_CASE("Shifting bands: on and next to the free surface only the part along i
   }
   CHECK(band_shift(ShiftBand::splash, shift, normal).norm() == 0.0);
 }
+
+TEST_CASE("Shifting wall gap: a particle nearer a boundary particle than the gap does not shift", "[shifting]") {
+  ShiftingParameters s;
+  const double dp = 0.01, h = 2.0 * dp, speed = 0.5, dt = 4e-4;
+  const double gx = -30.0, gz = 12.0;  // a weighted gradient sum, 1/m
+  const Vec free = shifting_displacement(s, h, speed, dt, dp, gx, gz);
+  std::printf("shift without a wall gap: (%.3e, %.3e) m\n", free.x(), free.y());
+  REQUIRE(free.norm() > 0.0);
+  CHECK((shifting_displacement(s, h, speed, dt, dp, gx, gz, 0.5 * dp) - free).norm() == 0.0);  // gap 0: all shift
+  s.wall_gap = 2.5 * dp;  // the two rows next to a wall hold still
+  CHECK(shifting_displacement(s, h, speed, dt, dp, gx, gz, 1.0 * dp).norm() == 0.0);
+  CHECK(shifting_displacement(s, h, speed, dt, dp, gx, gz, 2.0 * dp).norm() == 0.0);
+  CHECK((shifting_displacement(s, h, speed, dt, dp, gx, gz, 3.0 * dp) - free).norm() == 0.0);
+  CHECK((shifting_displacement(s, h, speed, dt, dp, gx, gz) - free).norm() == 0.0);  // no wall in reach
+}
