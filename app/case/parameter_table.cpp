@@ -228,7 +228,8 @@ std::vector<ParameterSpec> make_table() {
                  [](C& c) -> int& { return c.sph.shifting_interval; }),
       number<C>("sph.shifting_wall_gap", "Shifting wall gap", "dp", 0.0, 4.0,
                 "fluid particles closer than this many spacings to a boundary particle (walls, paddle, structures) "
-                "are not shifted; 0: every fluid particle shifts",
+                "are not shifted; boundary particles beyond the kernel's support 2h are not seen; 0: every fluid "
+                "particle shifts",
                 [](C& c) -> Real& { return c.sph.shifting_wall_gap; }),
       integer<C>("sph.boundary_layers", "Boundary layers", 0, 10,
                  "layers of boundary particles; 0 = enough to fill the kernel support",
