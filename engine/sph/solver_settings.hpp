@@ -30,7 +30,7 @@ struct SphSettings {
   Real cfl = 0.4;                           // acoustic Courant number (0.4 h/c = 0.8 dp/c at h = 2 dp)
   RiemannLimiter riemann_limiter = RiemannLimiter::low_dissipation;
   Real riemann_limiter_eta = 0.0;           // Zhang et al. (2017) use 3; any eta > 0 damps steep standing waves (README)
-  Real riemann_velocity_dissipation = 0.2;  // weight of the pressure jump in U* (density diffusion); 1 = full
+  Real riemann_velocity_dissipation = 0.35; // weight of the pressure jump in U* (density diffusion); 1 = full
   RiemannReconstruction riemann_reconstruction = RiemannReconstruction::none;
   KernelCorrection kernel_correction = KernelCorrection::momentum;
   int density_filter_interval = 30;         // steps between Shepard filters; 0 = off
@@ -40,10 +40,12 @@ struct SphSettings {
   bool hydrostatic_correction = true;       // dissipation terms leave hydrostatics at rest
   WallCondition wall_condition = WallCondition::free_slip;
   int boundary_layers = 0;                  // 0 = enough layers to fill the kernel support
-  ParticleShifting shifting = ParticleShifting::none;
-  Real shifting_coefficient = 2.0;          // A in dr = -A h U dt sum [1 + R (W/W(dp))^4] V grad W
+  // Shifting with the two rows next to each wall held keeps the closed tank's forty periods and its
+  // still-water-level wall pressure both (README "Decisions", stop 45).
+  ParticleShifting shifting = ParticleShifting::delta_plus;
+  Real shifting_coefficient = 3.0;          // A in dr = -A h U dt sum [1 + R (W/W(dp))^4] V grad W
   int shifting_interval = 1;                // steps between shifts (each stands for that many steps' dt)
-  Real shifting_wall_gap = 0.0;             // in dp: fluid particles nearer a boundary particle do not shift
+  Real shifting_wall_gap = 2.5;             // in dp: fluid particles nearer a boundary particle do not shift
 
   Real smoothing_length() const { return coefh * dp_m; }
 };

@@ -239,11 +239,13 @@ TEST_CASE("Energy exchange: with CSPM only in the reconstruction's gradient the 
   // sph.kernel_correction = "cspm-gradient": plain gradients in both equations, so the pair forces'
   // power and the compression work cancel pair by pair and CSPM's gain (the default's largest source,
   // +1.7 of the 2.2 closed tank's 6.26 J/m over ten periods at dp = 0.01 m) is gone; CSPM stays in
-  // the pressure gradient along which U*'s dissipation is reconstructed. With the density filter off
-  // the energy may then only fall, and by what U*'s jump and the walls take.
+  // the pressure gradient along which U*'s dissipation is reconstructed. With the density filter and
+  // the shifting off (their jumps are not pair forces) the energy may then only fall, and by what U*'s
+  // jump and the walls take.
   CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
   config.sph.dp_m = 0.02;
   config.sph.density_filter_interval = 0;
+  config.sph.shifting = ParticleShifting::none;
   config.sph.kernel_correction = KernelCorrection::gradient;
   config.sph.riemann_reconstruction = RiemannReconstruction::linear;
   FlumeCase flume(config);
@@ -280,12 +282,16 @@ TEST_CASE("Forty periods in the closed tank: where the wave's energy goes period
     double drift, peak_kinetic, change, rates, correction, walls, dissipation;
   };
   for (const Setting setting :
-       {Setting{"default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
+       {Setting{"stop 39's default", RiemannReconstruction::none}, Setting{"linear U*", RiemannReconstruction::linear}}) {
     std::vector<PeriodRow> rows[2];
     double wave = 0.0;
     for (const bool at_rest : {false, true}) {
       CaseConfig config = load_preset(preset_directory() + "/validation-sloshing.toml");
       config.sph.riemann_reconstruction = setting.reconstruction;
+      // The method of stop 39, which this table describes: no shifting (its jumps are not rates), U*'s
+      // weight 0.2.
+      config.sph.shifting = ParticleShifting::none;
+      config.sph.riemann_velocity_dissipation = 0.2;
       if (at_rest) config.water.sloshing_velocity_m_s = 0.0;
       FlumeCase flume(config);
       Simulation& simulation = flume.simulation();

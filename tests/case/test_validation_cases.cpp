@@ -39,11 +39,12 @@ TEST_CASE("Hydrostatic tank at rest after 2 s, delta-SPH scheme", "[validation][
   require_all_pass(validate_hydrostatic(config, true));
 }
 
-TEST_CASE("Hydrostatic tank at rest after 2 s with particle shifting", "[validation][hydrostatic][slow]") {
+TEST_CASE("Hydrostatic tank at rest after 2 s without particle shifting", "[validation][hydrostatic][slow]") {
+  // The default shifts (the two tests above); the unshifted method stays an option and holds too.
   CaseConfig config = load_preset(preset_directory() + "/hydrostatic.toml");
   config.sph.dp_m = 0.02;
   config.time.duration_s = 2.0;
-  config.sph.shifting = ParticleShifting::delta_plus;
+  config.sph.shifting = ParticleShifting::none;
   require_all_pass(validate_hydrostatic(config, true));
 }
 
