@@ -56,6 +56,9 @@ FLUMELAB_SANITIZE_SKIP=(
   "validate --method paper runs the paper's configuration"
   # five nonlinear solves (34 s); "volume and energy are conserved" runs the same solver
   "Nonlinear tank: the steep wave is spectrally converged"
+  # 4.2 s of the 2.2 flume (92 s); the windowed analysis is that of "analyze" (reflection tests) and
+  # the run's code is the other runs'
+  "analyze --windows separates the waves window by window"
 )
 FLUMELAB_SANITIZE_BUILD="${FLUMELAB_SANITIZE_BUILD:-$FLUMELAB_ROOT/build-sanitize}"
 sanitized_fast_tests() {

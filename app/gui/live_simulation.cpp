@@ -184,9 +184,13 @@ void LiveSimulation::prefill_probe_tables(double time) {
 }
 
 LiveStatus LiveSimulation::status() const {
+  // Paused only once the worker holds between two steps, so the time and step shown are those it
+  // stopped at (asked while a step runs, the pause takes effect after that step). Read before the
+  // status: the worker wrote that step's status before it began to hold.
+  const bool held = control_.holding() && control_.paused();
   std::lock_guard<std::mutex> lock(mutex_);
   LiveStatus status = status_;
-  if (status.phase == LivePhase::running && control_.paused()) status.phase = LivePhase::paused;
+  if (status.phase == LivePhase::running && held) status.phase = LivePhase::paused;
   return status;
 }
 

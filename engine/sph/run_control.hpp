@@ -37,12 +37,20 @@ class RunControl {
     std::lock_guard<std::mutex> lock(mutex_);
     return paused_;
   }
+  // True once the runner has finished its step and waits, paused, before the next one: what it
+  // reported of that step is then final (a pause asked for during a step takes effect after it).
+  bool holding() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return holding_;
+  }
 
   // The runner, between two steps: returns false when the run is to stop; while paused it blocks
   // until resumed, stopped, or given a single step.
   bool before_step() {
     std::unique_lock<std::mutex> lock(mutex_);
+    holding_ = true;
     changed_.wait(lock, [this] { return stop_.load() || !paused_ || single_steps_ > 0; });
+    holding_ = false;
     if (stop_.load()) return false;
     if (paused_) --single_steps_;
     return true;
@@ -53,6 +61,7 @@ class RunControl {
   std::condition_variable changed_;
   bool paused_ = false;
   int single_steps_ = 0;
+  bool holding_ = false;
   std::atomic<bool> stop_{false};
 };
 

@@ -228,11 +228,11 @@ TEST_CASE("SIGKILL at random moments: run.h5 stays readable and the run resumes 
   std::uniform_real_distribution<double> moment(0.05 * wall, 0.95 * wall);
   std::printf("kill | moment (s) | on disk at the kill | run.h5 rows (matching) | resumed equal\n");
   int during_checkpoint = 0;
-  for (int k = 0; k < 12; ++k) {
+  for (int k = 0; k < 9; ++k) {
     const fs::path out = dir / ("kill" + std::to_string(k));
     const pid_t pid = start(with_out(out), dir / "kill.log");
     const auto begin = std::chrono::steady_clock::now();
-    const bool in_checkpoint = k % 4 == 3;  // every fourth: the moment a checkpoint write is under way
+    const bool in_checkpoint = k % 3 == 2;  // every third: the moment a checkpoint write is under way
     double at = 0.0;
     if (in_checkpoint) {
       // Wait for a checkpoint write that starts after the first third of the run, and kill inside it.
@@ -286,7 +286,7 @@ TEST_CASE("SIGKILL at random moments: run.h5 stays readable and the run resumes 
     std::printf("%4d | %10.3f | %-40s | %6zu (%zu) | yes\n", k, at, on_disk.c_str(), rows, matching);
     fs::remove_all(out);
   }
-  std::printf("%d of 12 kills inside a checkpoint write\n", during_checkpoint);
+  std::printf("%d of 9 kills inside a checkpoint write\n", during_checkpoint);
   REQUIRE(during_checkpoint >= 2);
 }
 

@@ -67,6 +67,7 @@ TEST_CASE("Pause then single-step then resume and stop the time loop from anothe
   auto wait = [] { std::this_thread::sleep_for(std::chrono::milliseconds(150)); };
   wait();
   CHECK(simulation.step_count() == 0);  // paused before the first step
+  CHECK(control.holding());
   control.step_once();
   wait();
   CHECK(simulation.step_count() == 1);
@@ -80,9 +81,11 @@ TEST_CASE("Pause then single-step then resume and stop the time loop from anothe
   CHECK(running > 3);
   control.pause();
   wait();
+  REQUIRE(control.holding());  // the step under way when the pause came has ended
   const long long held = simulation.step_count();
   wait();
   CHECK(simulation.step_count() == held);  // no step while paused
+  CHECK(control.holding());
   control.request_stop();                  // a stop also ends a paused run
   loop.join();
   INFO(failure);

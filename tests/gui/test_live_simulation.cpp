@@ -50,8 +50,9 @@ TEST_CASE("A live run records the probe series of flumelab run to the bit, with 
   const ProbeSeries reference = read_run_probes((dir / "run").string(), "wave_gauges");
 
   LiveSimulation live(tiny_config(duration), 1, /*start_paused=*/true);
-  REQUIRE(wait_until([&] { return live.status().phase != LivePhase::building; }));
-  REQUIRE(live.status().phase == LivePhase::paused);
+  // Paused once the worker holds before its first step (the phase is "running" until then).
+  REQUIRE(wait_until([&] { return live.status().phase == LivePhase::paused; }));
+  CHECK(live.status().steps == 0);
   std::uint64_t generation = 0;
   REQUIRE(live.snapshot(&generation) != nullptr);  // the state at t = 0
   for (int k = 1; k <= 5; ++k) {
@@ -65,7 +66,8 @@ TEST_CASE("A live run records the probe series of flumelab run to the bit, with 
     const auto snapshot = live.snapshot();
     CHECK(snapshot->time == Approx(live.status().time));
   }
-  CHECK(live.status().phase == LivePhase::paused);
+  REQUIRE(wait_until([&] { return live.status().phase == LivePhase::paused; }));
+  CHECK(live.status().steps == 5);
   const auto paused_snapshot = live.snapshot();
   CHECK(paused_snapshot->size() == live.status().particles);
   live.resume();
