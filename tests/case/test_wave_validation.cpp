@@ -75,13 +75,14 @@ TEST_CASE("Wave pressure on a solid caisson face (paper 2.3), shortened", "[vali
 
 TEST_CASE("Forty periods of the standing wave keep their antinodes and the water's area, shortened",
           "[validation][waves][long]") {
-  // [long] (327 s, not in CI): in the slow tier the scheme's long-run loss is guarded by the
-  // closed tank's forty periods below (about 100 s) and the water's area by 31 periods of waves in a
-  // closed flume (test_volume_conservation.cpp).
+  // [long] (327 s before shifting, not in CI): in the slow tier the scheme's long-run loss is
+  // guarded by the closed tank's forty periods below (about 100 s) and the water's area by 31
+  // periods of waves in a closed flume (test_volume_conservation.cpp).
   // `flumelab validate --case standing-wave-40` at dp = 0.02 m (H/dp = 4). The full case at dp =
   // 0.01 m is judged at 3 % and 0.5 % (measured -3.8 % and +0.30 % with the Riemann limiter at
   // eta = 0, 2.1 % and +0.23 % with eta = 1); at this resolution twice that (measured -2.8 % and
-  // +0.59 %, eta = 1: 2.2 % and +0.51 %): a standing wave that decays or grows by a tenth between
+  // +0.59 %, eta = 1: 2.2 % and +0.51 %; with the stop-45 default's shifting +2.27 % and +0.48 %,
+  // stop 46): a standing wave that decays or grows by a tenth between
   // periods 10-20 and 30-40, or water that swells by 1 % (the plain density filter gave -12.5 % and
   // +2.45 % here), still fails.
   CaseConfig config = load_preset(preset_directory() + "/validation-standing-wave.toml", {"time.duration_s=32"});
@@ -101,7 +102,8 @@ TEST_CASE("Progressive wave on a beach: the paddle's height and its loss along t
   CaseConfig config = load_preset(preset_directory() + "/validation-progressive-wave.toml");
   config.sph.dp_m = 0.02;
   const auto dir = std::filesystem::temp_directory_path() / "flumelab_test_progressive_wave";
-  // At H/dp = 4 the height at 0.5 m was 1.00 H and the loss 5.4 %/m (full case: dp = 0.01 m,
+  // At H/dp = 4 the height at 0.5 m was 1.00 H and the loss 5.4 %/m (with the default's shifting,
+  // stop 46: 1.018 H and 4.2 %/m; full case: dp = 0.01 m,
   // 5 % and 2 %/m). 30 % and 10 %/m still catch a paddle that makes no or half a wave, or a beach
   // that reflects (the heights would then swing between gauges).
   WaveValidationTolerances tolerances = coarse_tolerances();
